@@ -1,0 +1,110 @@
+#include "core/atomic_output.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace pneuma {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_name_for(const fs::path& final_path) {
+  // Hidden, in the same folder (so rename is atomic), unique per process.
+  const std::string name = "." + final_path.filename().string() + ".tmp-" + std::to_string(::getpid());
+  return final_path.parent_path() / name;
+}
+
+void fsync_path(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+void fsync_tree(const fs::path& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file()) fsync_path(entry.path());
+}
+
+}  // namespace
+
+AtomicOutput::AtomicOutput(fs::path final_path, Kind kind)
+    : final_(std::move(final_path)), temp_(temp_name_for(final_)), kind_(kind) {
+  std::error_code ec;
+  if (!final_.parent_path().empty()) fs::create_directories(final_.parent_path(), ec);
+  if (ec) throw Error(final_.parent_path().string() + ": cannot create folder: " + ec.message());
+  fs::remove_all(temp_, ec);  // a leftover from a killed run with the same pid
+  if (kind_ == Kind::Directory) {
+    fs::create_directories(temp_, ec);
+    if (ec) throw Error(temp_.string() + ": cannot create folder: " + ec.message());
+  }
+}
+
+AtomicOutput::AtomicOutput(AtomicOutput&& other) noexcept
+    : final_(std::move(other.final_)), temp_(std::move(other.temp_)), kind_(other.kind_),
+      active_(other.active_) {
+  other.active_ = false;
+}
+
+AtomicOutput::~AtomicOutput() { discard(); }
+
+void AtomicOutput::discard() {
+  if (!active_) return;
+  std::error_code ec;
+  fs::remove_all(temp_, ec);
+  active_ = false;
+}
+
+void AtomicOutput::commit() {
+  if (!active_) throw Error("internal: " + final_.string() + " committed twice");
+  std::error_code ec;
+  if (!fs::exists(temp_, ec))
+    throw Error(final_.string() + ": the stage did not write this output");
+  if (kind_ == Kind::File) {
+    fsync_path(temp_);
+    fs::rename(temp_, final_, ec);  // atomic replacement of an existing file
+    if (ec) throw Error(final_.string() + ": cannot rename the finished output into place: " + ec.message());
+  } else {
+    fsync_tree(temp_);
+    // A directory cannot replace a non-empty one atomically: move the old one aside first.
+    const fs::path old = final_.parent_path() / ("." + final_.filename().string() + ".old-" + std::to_string(::getpid()));
+    fs::remove_all(old, ec);
+    const bool had_old = fs::exists(final_);
+    if (had_old) fs::rename(final_, old, ec);
+    if (ec) throw Error(final_.string() + ": cannot move the previous output aside: " + ec.message());
+    fs::rename(temp_, final_, ec);
+    if (ec) throw Error(final_.string() + ": cannot rename the finished output into place: " + ec.message());
+    if (had_old) fs::remove_all(old, ec);
+  }
+  fsync_path(final_.parent_path().empty() ? fs::path(".") : final_.parent_path());
+  active_ = false;
+}
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.temp_path(), std::ios::binary | std::ios::trunc);
+    if (!f) throw Error(path.string() + ": cannot open for writing");
+    f << content;
+    f.flush();
+    if (!f) throw Error(path.string() + ": write failed (disk full?)");
+  }
+  out.commit();
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace pneuma

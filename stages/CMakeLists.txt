@@ -1,0 +1,19 @@
+# The stage catalog (specs only: names, versions, ports, parameters), shared by the driver
+# and the stage executables.
+add_library(pneuma_stage_catalog STATIC catalog.cpp selftest/spec.cpp)
+target_include_directories(pneuma_stage_catalog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pneuma_stage_catalog PUBLIC pneuma_core)
+
+# pneuma_stage(<name> SOURCES ... LIBS ...): builds bin/pneuma-<name>.
+function(pneuma_stage name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(pneuma-${name} ${ARG_SOURCES})
+  target_link_libraries(pneuma-${name} PRIVATE pneuma_io pneuma_stage_catalog ${ARG_LIBS})
+  pneuma_warnings(pneuma-${name})
+endfunction()
+
+add_executable(pneuma driver/main.cpp)
+target_link_libraries(pneuma PRIVATE pneuma_driver CLI11::CLI11)
+pneuma_warnings(pneuma)
+
+pneuma_stage(selftest SOURCES selftest/main.cpp)

@@ -1,0 +1,18 @@
+#include "catalog.h"
+
+namespace pneuma {
+
+const std::vector<const StageSpec*>& stage_catalog() {
+  static const std::vector<const StageSpec*> all = {
+      &selftest_stage_spec(),
+  };
+  return all;
+}
+
+const StageSpec* find_stage(const std::string& name) {
+  for (const StageSpec* s : stage_catalog())
+    if (s->name == name) return s;
+  return nullptr;
+}
+
+}  // namespace pneuma

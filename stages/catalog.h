@@ -1,0 +1,16 @@
+#pragma once
+// Every stage Pneuma has. pipeline.yaml can name only these: no shell commands from YAML.
+#include <string>
+#include <vector>
+
+#include "core/stage_spec.h"
+
+namespace pneuma {
+
+const std::vector<const StageSpec*>& stage_catalog();
+const StageSpec* find_stage(const std::string& name);
+
+// The specs, one per stage folder.
+const StageSpec& selftest_stage_spec();
+
+}  // namespace pneuma

@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+add_library(pneuma_test_support STATIC support/test_support.cpp)
+target_include_directories(pneuma_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(pneuma_test_support PUBLIC PNEUMA_TEST_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_link_libraries(pneuma_test_support PUBLIC GTest::gtest GTest::gtest_main)
+
+# pneuma_test(<name> SOURCES ... LIBS ... [LABELS ...] [DEPENDS targets...])
+function(pneuma_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE pneuma_test_support ${ARG_LIBS})
+  pneuma_warnings(${name})
+  if(ARG_DEPENDS)
+    add_dependencies(${name} ${ARG_DEPENDS})
+  endif()
+  set(labels ${ARG_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+pneuma_test(test_core
+  SOURCES unit/core/hash_test.cpp unit/core/atomic_output_test.cpp unit/core/paths_test.cpp
+  LIBS pneuma_core)
+pneuma_test(test_io
+  SOURCES unit/io/yaml_reader_test.cpp unit/io/params_test.cpp
+  LIBS pneuma_io)
+pneuma_test(test_driver
+  SOURCES unit/driver/pipeline_test.cpp unit/driver/job_graph_test.cpp
+  LIBS pneuma_driver)
+pneuma_test(test_pipeline
+  SOURCES pipeline/driver_run_test.cpp pipeline/stage_contract_test.cpp
+  LIBS pneuma_core
+  LABELS pipeline
+  DEPENDS pneuma pneuma-selftest)
