@@ -13,7 +13,10 @@ find_package(benchmark REQUIRED)
 # Heavy libraries, found here so that a missing package fails at configure time with its name.
 # Their types stay in the adapter folders (src/imaging, src/meshing, src/io/vtk_*).
 find_package(CGAL REQUIRED COMPONENTS ImageIO)
-find_package(ITK REQUIRED)
+find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOPNG ITKIOGDCM
+  ITKImageIntensity ITKImageGrid ITKImageFilterBase ITKTransform)
+# No include(${ITK_USE_FILE}): it would put ITK's private Eigen on every include path. The ITK
+# adapter registers its IO factories itself (src/imaging/itk_raw_io.cpp).
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersGeometry FiltersGeneral
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage)

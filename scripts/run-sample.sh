@@ -8,4 +8,4 @@ build="${PNEUMA_BUILD_DIR:-$root/build}"
 cd "$root"
 "$build/bin/pneuma" run -f pipeline.yaml -j "${PNEUMA_JOBS:-2}" "$@"
 echo
-echo "pneuma: results are in $root/out/sample/  (index: out/sample/index.html)"
+echo "pneuma: results are in out/sample/ (pictures: out/sample/phantom/pictures/)"

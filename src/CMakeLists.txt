@@ -1,9 +1,10 @@
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 
 add_library(pneuma_core STATIC
-  core/atomic_output.cpp core/hash.cpp core/log.cpp core/paths.cpp core/progress.cpp core/stage_spec.cpp)
+  core/atomic_output.cpp core/hash.cpp core/log.cpp core/paths.cpp core/progress.cpp core/stage_spec.cpp
+  core/volume.cpp core/distance_transform.cpp)
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(pneuma_core PUBLIC fmt::fmt OpenSSL::Crypto Threads::Threads)
+target_link_libraries(pneuma_core PUBLIC fmt::fmt OpenSSL::Crypto Threads::Threads Eigen3::Eigen)
 pneuma_warnings(pneuma_core)
 
 add_library(pneuma_io STATIC io/yaml_reader.cpp io/params.cpp io/stage_cli.cpp)
@@ -14,3 +15,33 @@ add_library(pneuma_driver STATIC
   driver/pipeline.cpp driver/job_graph.cpp driver/state.cpp driver/staleness.cpp driver/executor.cpp driver/lock.cpp)
 target_link_libraries(pneuma_driver PUBLIC pneuma_io pneuma_stage_catalog)
 pneuma_warnings(pneuma_driver)
+
+# ITK adapter: the only place ITK types appear.
+# itk_raw_io.cpp sees ITK and no Eigen; image_io.cpp sees Eigen and no ITK.
+add_library(pneuma_itk_raw STATIC imaging/itk_raw_io.cpp)
+target_include_directories(pneuma_itk_raw PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(pneuma_itk_raw SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(pneuma_itk_raw PRIVATE fmt::fmt ${ITK_LIBRARIES})
+pneuma_warnings(pneuma_itk_raw)
+add_library(pneuma_imaging STATIC imaging/image_io.cpp)
+target_link_libraries(pneuma_imaging PUBLIC pneuma_core PRIVATE pneuma_itk_raw)
+pneuma_warnings(pneuma_imaging)
+
+# Pictures without VTK (slices) ...
+add_library(pneuma_render STATIC render/label_slices.cpp)
+target_link_libraries(pneuma_render PUBLIC pneuma_core PRIVATE pneuma_imaging)
+pneuma_warnings(pneuma_render)
+
+# ... and the VTK adapter for 3D pictures (VTK types stay in src/render/*_render.cpp).
+add_library(pneuma_render_vtk STATIC render/surface_render.cpp render/offscreen_display.cpp)
+target_link_libraries(pneuma_render_vtk PUBLIC pneuma_render PRIVATE ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS pneuma_render_vtk MODULES ${VTK_LIBRARIES})
+pneuma_warnings(pneuma_render_vtk)
+
+# Anatomy: TotalSegmentator ids, the phantom.
+add_library(pneuma_anatomy STATIC
+  anatomy/totalsegmentator_ids.cpp
+  anatomy/phantom/swept_tube.cpp anatomy/phantom/thorax_model.cpp anatomy/phantom/breathing_motion.cpp
+  anatomy/phantom/phantom_render.cpp anatomy/phantom/ground_truth.cpp anatomy/phantom/phantom_checks.cpp)
+target_link_libraries(pneuma_anatomy PUBLIC pneuma_core nlohmann_json::nlohmann_json)
+pneuma_warnings(pneuma_anatomy)

@@ -35,3 +35,21 @@ pneuma_test(test_pipeline
   LIBS pneuma_core
   LABELS pipeline
   DEPENDS pneuma pneuma-selftest)
+pneuma_test(test_anatomy
+  SOURCES unit/anatomy/phantom_test.cpp
+  LIBS pneuma_anatomy)
+pneuma_test(test_anatomy_slow
+  SOURCES unit/anatomy/phantom_slow_test.cpp
+  LIBS pneuma_anatomy
+  LABELS slow)
+pneuma_test(test_phantom_stage
+  SOURCES pipeline/phantom_stage_test.cpp
+  LIBS pneuma_core pneuma_stage_catalog
+  LABELS pipeline
+  DEPENDS pneuma-phantom)
+pneuma_test(test_sample_data
+  SOURCES regression/sample_data_test.cpp
+  LIBS pneuma_core
+  LABELS regression
+  DEPENDS pneuma-phantom)
+target_compile_definitions(test_sample_data PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

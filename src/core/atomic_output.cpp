@@ -15,8 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path temp_name_for(const fs::path& final_path) {
-  // Hidden, in the same folder (so rename is atomic), unique per process.
-  const std::string name = "." + final_path.filename().string() + ".tmp-" + std::to_string(::getpid());
+  // Hidden, in the same folder (so rename is atomic), unique per process, and ending in the
+  // final name so that format detection by extension (ITK, VTK) still works.
+  const std::string name = temp_prefix() + std::to_string(::getpid()) + "." + final_path.filename().string();
   return final_path.parent_path() / name;
 }
 
@@ -34,6 +35,17 @@ void fsync_tree(const fs::path& dir) {
 }
 
 }  // namespace
+
+std::optional<long> temp_owner_pid(const std::string& name, const std::string& final_name) {
+  const std::string prefix = temp_prefix();
+  const std::string suffix = "." + final_name;
+  if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return std::nullopt;
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stol(digits);
+}
 
 AtomicOutput::AtomicOutput(fs::path final_path, Kind kind)
     : final_(std::move(final_path)), temp_(temp_name_for(final_)), kind_(kind) {
@@ -74,7 +86,7 @@ void AtomicOutput::commit() {
   } else {
     fsync_tree(temp_);
     // A directory cannot replace a non-empty one atomically: move the old one aside first.
-    const fs::path old = final_.parent_path() / ("." + final_.filename().string() + ".old-" + std::to_string(::getpid()));
+    const fs::path old = final_.parent_path() / (".old-" + std::to_string(::getpid()) + "." + final_.filename().string());
     fs::remove_all(old, ec);
     const bool had_old = fs::exists(final_);
     if (had_old) fs::rename(final_, old, ec);

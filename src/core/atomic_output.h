@@ -3,6 +3,7 @@
 // onto the final name only by commit(). An interrupted or failed stage leaves no file under
 // the final name, and a good earlier output stays untouched until the new one is complete.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace pneuma {
@@ -31,6 +32,11 @@ class AtomicOutput {
   Kind kind_;
   bool active_ = true;
 };
+
+// Temporary names are ".tmp-<pid>.<final name>".
+inline const char* temp_prefix() { return ".tmp-"; }
+// The pid in a temporary's name when `name` is a temporary of `final_name`.
+std::optional<long> temp_owner_pid(const std::string& name, const std::string& final_name);
 
 // Writes text to a file atomically (temporary + fsync + rename).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);

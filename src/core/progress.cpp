@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "core/log.h"
+
 namespace pneuma {
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
@@ -26,6 +28,7 @@ Progress::~Progress() {
 }
 
 void Progress::update(std::int64_t done, const std::string& detail) {
+  if (log::verbosity() < 1) return;
   done_ = done;
   const auto now = std::chrono::steady_clock::now();
   const int decile = static_cast<int>(10 * done_ / total_);
@@ -41,9 +44,12 @@ void Progress::update(std::int64_t done, const std::string& detail) {
 
 void Progress::finish(const std::string& detail) {
   if (finished_) return;
+  finished_ = true;
+  if (log::verbosity() < 1) return;
+  // A plain log already has its 100 % line when the last update reached the total.
+  if (!terminal_ && done_ >= total_ && last_decile_ == 10 && detail.empty()) return;
   done_ = total_;
   draw(detail, true);
-  finished_ = true;
 }
 
 void Progress::draw(const std::string& detail, bool final_line) {

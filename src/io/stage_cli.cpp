@@ -101,15 +101,10 @@ void remove_stale_temporaries(const fs::path& final_path) {
   std::error_code ec;
   const fs::path dir = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
   if (!fs::is_directory(dir, ec)) return;
-  const std::string prefix = "." + final_path.filename().string() + ".tmp-";
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string pid_text = name.substr(prefix.size());
-    char* end = nullptr;
-    const long pid = std::strtol(pid_text.c_str(), &end, 10);
-    if (end == pid_text.c_str() || *end != '\0') continue;
-    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) != 0) fs::remove_all(entry.path(), ec);
+    const auto pid = temp_owner_pid(entry.path().filename().string(), final_path.filename().string());
+    if (!pid) continue;
+    if (*pid == ::getpid() || ::kill(static_cast<pid_t>(*pid), 0) != 0) fs::remove_all(entry.path(), ec);
   }
 }
 

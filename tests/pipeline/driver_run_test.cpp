@@ -175,7 +175,7 @@ TEST_F(Driver, CrashedStageLeavesNoOutputAndRerunsNextTime) {
   r = pneuma({"run"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const auto& e : fs::directory_iterator(dir / "out/c"))
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "stale temporary " << e.path();
+    EXPECT_NE(e.path().filename().string().rfind(".tmp-", 0), 0u) << "stale temporary " << e.path();
 }
 
 TEST_F(Driver, KilledDriverResumesOnlyTheInterruptedJob) {

@@ -47,7 +47,7 @@ TEST(AtomicOutput, CrashBeforeCommitLeavesNoFinalFile) {
   EXPECT_FALSE(fs::exists(target));
   bool temp_found = false;
   for (const auto& e : fs::directory_iterator(dir / "sub"))
-    temp_found |= e.path().filename().string().rfind(".result.bin.tmp-", 0) == 0;
+    temp_found |= temp_owner_pid(e.path().filename().string(), "result.bin").has_value();
   EXPECT_TRUE(temp_found) << "the crash should leave only a hidden temporary";
 }
 

@@ -1,0 +1,25 @@
+# Pneuma's main job on the sample data. Run it with `build/bin/pneuma run` (README).
+# Each case names its inputs; each step runs one Pneuma stage; outputs go to out/<case>/.
+pneuma: 1
+output_root: out
+
+cases:
+  sample:
+    segmentation: sample_data/phantom/segmentation.nii.gz
+    ct: sample_data/phantom/ct.nii.gz
+    fourdct: sample_data/phantom/4dct
+
+steps:
+  # The synthetic thorax again, with what the committed copy leaves out for size: the
+  # ground-truth displacement fields of every phase, and pictures to look at.
+  phantom:
+    stage: phantom
+    cases: [sample]
+    outputs:
+      segmentation: phantom/segmentation.nii.gz
+      ct: phantom/ct.nii.gz
+      fourdct: phantom/4dct
+      report: phantom/phantom_report.json
+      pictures: phantom/pictures
+
+default: [phantom]

@@ -1,0 +1,151 @@
+#include "anatomy/phantom/phantom_render.h"
+
+#include <cmath>
+
+#include "anatomy/phantom/phantom_checks.h"
+#include "core/parallel.h"
+#include "core/progress.h"
+
+namespace pneuma::phantom {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// Separable Gaussian blur (sigma in mm), clamped at the borders.
+void blur(Volume<float>& v, double sigma) {
+  if (sigma <= 0) return;
+  const Grid& g = v.grid;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double s = sigma / g.spacing[axis];
+    if (s < 0.05) continue;
+    const int r = std::max(1, static_cast<int>(std::ceil(3 * s)));
+    std::vector<double> k(static_cast<std::size_t>(2 * r + 1));
+    double total = 0;
+    for (int i = -r; i <= r; ++i) total += (k[static_cast<std::size_t>(i + r)] = std::exp(-0.5 * i * i / (s * s)));
+    for (auto& x : k) x /= total;
+    std::vector<float> out(v.data.size());
+    const int n = g.size[axis];
+    parallel_for(g.size[2], [&](int kz) {
+      for (int j = 0; j < g.size[1]; ++j)
+        for (int i = 0; i < g.size[0]; ++i) {
+          int idx[3] = {i, j, kz};
+          const int c = idx[axis];
+          double acc = 0;
+          for (int o = -r; o <= r; ++o) {
+            idx[axis] = std::clamp(c + o, 0, n - 1);
+            acc += k[static_cast<std::size_t>(o + r)] * v.data[g.index(idx[0], idx[1], idx[2])];
+          }
+          out[g.index(i, j, kz)] = static_cast<float>(acc);
+        }
+    });
+    v.data.swap(out);
+  }
+}
+
+}  // namespace
+
+double gaussian_noise(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
+  const std::uint64_t a = splitmix64(seed * 0x100000001B3ULL ^ splitmix64(stream) ^ splitmix64(index * 2 + 1));
+  const std::uint64_t b = splitmix64(a);
+  const double u1 = (static_cast<double>(a >> 11) + 0.5) / 9007199254740992.0;
+  const double u2 = (static_cast<double>(b >> 11) + 0.5) / 9007199254740992.0;
+  return std::sqrt(-2 * std::log(u1)) * std::cos(6.283185307179586 * u2);  // Box-Muller
+}
+
+Grid phantom_grid(const ThoraxModel& model, double spacing) {
+  Grid g;
+  const double m = model.params().margin;
+  const Vec3 lo = model.box_min() - Vec3::Constant(m), hi = model.box_max() + Vec3::Constant(m);
+  for (int a = 0; a < 3; ++a) {
+    // Snap the origin to the spacing so that grids of one phantom nest.
+    g.origin[a] = std::floor(lo[a] / spacing) * spacing;
+    g.size[a] = static_cast<int>(std::ceil((hi[a] - g.origin[a]) / spacing)) + 1;
+    g.spacing[a] = spacing;
+  }
+  return g;
+}
+
+std::vector<Vec3> reference_points(const Grid& grid, const BreathingMotion* motion, const std::string& task) {
+  std::vector<Vec3> out(grid.voxel_count());
+  Progress progress(task, grid.size[2]);
+  parallel_for(grid.size[2], [&](int k) {
+    for (int j = 0; j < grid.size[1]; ++j)
+      for (int i = 0; i < grid.size[0]; ++i) {
+        const Vec3 x = grid.point(i, j, k);
+        out[grid.index(i, j, k)] = motion ? motion->inverse(x) : x;
+      }
+  }, motion ? std::function<void(int)>([&](int done) { progress.update(done); }) : std::function<void(int)>());
+  if (motion) progress.finish();
+  return out;
+}
+
+LabelVolume render_labels(const ThoraxModel& model, const Grid& grid, const std::vector<Vec3>& reference) {
+  LabelVolume out(grid, 0);
+  parallel_for(grid.size[2], [&](int k) {
+    for (int j = 0; j < grid.size[1]; ++j)
+      for (int i = 0; i < grid.size[0]; ++i) {
+        const std::size_t v = grid.index(i, j, k);
+        out.data[v] = model.label_at(reference[v]);
+      }
+  });
+  keep_largest_components(out);
+  return out;
+}
+
+LabelVolume render_labels(const ThoraxModel& model, const Grid& grid, const BreathingMotion* motion,
+                          const std::string& task) {
+  return render_labels(model, grid, reference_points(grid, motion, task));
+}
+
+Volume<std::int16_t> render_ct(const ThoraxModel& model, const Grid& grid, const std::vector<Vec3>& reference,
+                               std::uint64_t noise_stream, const std::string& task) {
+  const auto& p = model.params();
+  const int ss = std::max(1, p.supersampling);
+  Volume<float> hu(grid, 0.f);
+  Progress progress(task, grid.size[2]);
+  parallel_for(grid.size[2], [&](int k) {
+    for (int j = 0; j < grid.size[1]; ++j)
+      for (int i = 0; i < grid.size[0]; ++i) {
+        // Sub-samples are offsets around the reference point (|grad u| << 1).
+        const Vec3& X = reference[grid.index(i, j, k)];
+        double acc = 0;
+        for (int a = 0; a < ss; ++a)
+          for (int b = 0; b < ss; ++b)
+            for (int c = 0; c < ss; ++c) {
+              const Vec3 off((a + 0.5) / ss - 0.5, (b + 0.5) / ss - 0.5, (c + 0.5) / ss - 0.5);
+              acc += model.hu_at(X + off.cwiseProduct(grid.spacing));
+            }
+        hu.at(i, j, k) = static_cast<float>(acc / (ss * ss * ss));
+      }
+  }, [&](int done) { progress.update(done); });
+  progress.finish();
+  blur(hu, p.psf_sigma);
+  Volume<std::int16_t> out(grid, 0);
+  for (std::size_t v = 0; v < hu.data.size(); ++v) {
+    const double value = hu.data[v] + p.noise_hu * gaussian_noise(p.seed, noise_stream, v);
+    out.data[v] = static_cast<std::int16_t>(std::clamp(std::lround(value), -1024L, 3071L));
+  }
+  return out;
+}
+
+Volume<std::int16_t> render_ct(const ThoraxModel& model, const Grid& grid, const BreathingMotion* motion,
+                               std::uint64_t noise_stream, const std::string& task) {
+  return render_ct(model, grid, reference_points(grid, motion), noise_stream, task);
+}
+
+DisplacementField render_field(const BreathingMotion& motion, const Grid& grid) {
+  DisplacementField out(grid, Vec3f::Zero());
+  parallel_for(grid.size[2], [&](int k) {
+    for (int j = 0; j < grid.size[1]; ++j)
+      for (int i = 0; i < grid.size[0]; ++i) out.at(i, j, k) = motion.displacement(grid.point(i, j, k)).cast<float>();
+  });
+  return out;
+}
+
+}  // namespace pneuma::phantom

@@ -1,0 +1,147 @@
+#include "imaging/itk_raw_io.h"
+
+#include <itkImage.h>
+#include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
+#include <itkMetaImageIOFactory.h>
+#include <itkNiftiImageIOFactory.h>
+#include <itkNrrdImageIOFactory.h>
+#include <itkPNGImageIOFactory.h>
+#include <itkRGBPixel.h>
+#include <itkVector.h>
+
+#include <cstring>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "core/atomic_output.h"
+#include "core/error.h"
+
+namespace pneuma::imaging::detail {
+namespace fs = std::filesystem;
+
+namespace {
+
+void register_factories() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    itk::NiftiImageIOFactory::RegisterOneFactory();
+    itk::NrrdImageIOFactory::RegisterOneFactory();
+    itk::MetaImageIOFactory::RegisterOneFactory();
+    itk::PNGImageIOFactory::RegisterOneFactory();
+  });
+}
+
+template <typename Image>
+void write_itk(const Image* image, const fs::path& file) {
+  register_factories();
+  AtomicOutput out(file);
+  auto writer = itk::ImageFileWriter<Image>::New();
+  writer->SetInput(image);
+  writer->SetFileName(out.temp_path().string());
+  writer->SetUseCompression(true);
+  try {
+    writer->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw Error(fmt::format("{}: cannot write image: {}", file.string(), e.GetDescription()));
+  }
+  out.commit();
+}
+
+template <typename Pixel>
+void write_typed(const RawGrid& g, const void* data, const fs::path& file) {
+  using Image = itk::Image<Pixel, 3>;
+  auto image = Image::New();
+  typename Image::RegionType region;
+  typename Image::SizeType size;
+  typename Image::SpacingType spacing;
+  typename Image::PointType origin;
+  typename Image::DirectionType direction;
+  for (int a = 0; a < 3; ++a) {
+    size[a] = static_cast<itk::SizeValueType>(g.size[static_cast<std::size_t>(a)]);
+    spacing[a] = g.spacing[static_cast<std::size_t>(a)];
+    origin[a] = g.origin[static_cast<std::size_t>(a)];
+    for (int b = 0; b < 3; ++b) direction[a][b] = g.direction[static_cast<std::size_t>(3 * a + b)];
+  }
+  region.SetSize(size);
+  image->SetRegions(region);
+  image->SetSpacing(spacing);
+  image->SetOrigin(origin);
+  image->SetDirection(direction);
+  image->Allocate();
+  std::memcpy(static_cast<void*>(image->GetBufferPointer()), data,
+              image->GetLargestPossibleRegion().GetNumberOfPixels() * sizeof(Pixel));
+  write_itk(image.GetPointer(), file);
+}
+
+template <typename Pixel>
+RawImage read_typed(const fs::path& file, PixelKind kind, int components) {
+  register_factories();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
+  using Image = itk::Image<Pixel, 3>;
+  auto reader = itk::ImageFileReader<Image>::New();
+  reader->SetFileName(file.string());
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(fmt::format("{}: cannot read image: {}", file.string(), e.GetDescription()));
+  }
+  typename Image::Pointer image = reader->GetOutput();
+  RawImage out;
+  out.kind = kind;
+  out.components = components;
+  for (int a = 0; a < 3; ++a) {
+    out.grid.size[static_cast<std::size_t>(a)] = static_cast<int>(image->GetLargestPossibleRegion().GetSize()[a]);
+    out.grid.spacing[static_cast<std::size_t>(a)] = image->GetSpacing()[a];
+    out.grid.origin[static_cast<std::size_t>(a)] = image->GetOrigin()[a];
+    for (int b = 0; b < 3; ++b) out.grid.direction[static_cast<std::size_t>(3 * a + b)] = image->GetDirection()[a][b];
+  }
+  const std::size_t bytes = image->GetLargestPossibleRegion().GetNumberOfPixels() * sizeof(Pixel);
+  out.bytes.resize(bytes);
+  std::memcpy(out.bytes.data(), static_cast<const void*>(image->GetBufferPointer()), bytes);
+  return out;
+}
+
+}  // namespace
+
+void write_raw(const RawGrid& g, PixelKind kind, int components, const void* data, const fs::path& file) {
+  if (components == 3) {
+    if (kind != PixelKind::Float32) throw Error("internal: vector images are float");
+    write_typed<itk::Vector<float, 3>>(g, data, file);
+    return;
+  }
+  switch (kind) {
+    case PixelKind::UInt8: write_typed<std::uint8_t>(g, data, file); break;
+    case PixelKind::Int16: write_typed<std::int16_t>(g, data, file); break;
+    case PixelKind::Float32: write_typed<float>(g, data, file); break;
+  }
+}
+
+RawImage read_raw(const fs::path& file, PixelKind kind, int components) {
+  if (components == 3) return read_typed<itk::Vector<float, 3>>(file, kind, 3);
+  switch (kind) {
+    case PixelKind::UInt8: return read_typed<std::uint8_t>(file, kind, 1);
+    case PixelKind::Int16: return read_typed<std::int16_t>(file, kind, 1);
+    case PixelKind::Float32: return read_typed<float>(file, kind, 1);
+  }
+  throw Error("internal: pixel kind");
+}
+
+void write_png_rgb_raw(const std::uint8_t* rgb, int width, int height, const fs::path& file) {
+  using Pixel = itk::RGBPixel<std::uint8_t>;
+  using Image2 = itk::Image<Pixel, 2>;
+  auto image = Image2::New();
+  Image2::RegionType region;
+  Image2::SizeType size;
+  size[0] = static_cast<itk::SizeValueType>(width);
+  size[1] = static_cast<itk::SizeValueType>(height);
+  region.SetSize(size);
+  image->SetRegions(region);
+  image->Allocate();
+  std::memcpy(static_cast<void*>(image->GetBufferPointer()), rgb, static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  write_itk(image.GetPointer(), file);
+}
+
+}  // namespace pneuma::imaging::detail

@@ -1,0 +1,32 @@
+#pragma once
+// The ITK side of image I/O, on plain buffers. It is kept free of Eigen: ITK carries its own
+// copy of Eigen, which must not meet the system one in a translation unit.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace pneuma::imaging::detail {
+
+enum class PixelKind { UInt8, Int16, Float32 };
+
+struct RawGrid {
+  std::array<int, 3> size{0, 0, 0};
+  std::array<double, 3> spacing{1, 1, 1};
+  std::array<double, 3> origin{0, 0, 0};
+  std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
+};
+
+struct RawImage {
+  RawGrid grid;
+  PixelKind kind = PixelKind::UInt8;
+  int components = 1;
+  std::vector<std::uint8_t> bytes;
+};
+
+// 3D scalar or vector image (components 1 or 3); the file type follows the extension.
+void write_raw(const RawGrid& grid, PixelKind kind, int components, const void* data, const std::filesystem::path& file);
+RawImage read_raw(const std::filesystem::path& file, PixelKind kind, int components);
+void write_png_rgb_raw(const std::uint8_t* rgb, int width, int height, const std::filesystem::path& file);
+
+}  // namespace pneuma::imaging::detail
