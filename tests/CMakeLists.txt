@@ -22,7 +22,8 @@ function(pneuma_test name)
 endfunction()
 
 pneuma_test(test_core
-  SOURCES unit/core/hash_test.cpp unit/core/atomic_output_test.cpp unit/core/paths_test.cpp
+  SOURCES unit/core/hash_test.cpp unit/core/atomic_output_test.cpp unit/core/paths_test.cpp unit/core/rigid_fit_test.cpp
+    unit/core/distance_transform_test.cpp
   LIBS pneuma_core)
 pneuma_test(test_io
   SOURCES unit/io/yaml_reader_test.cpp unit/io/params_test.cpp

@@ -64,7 +64,7 @@ class Reporter {
   void line(const std::string& text) {
     clear_status();
     std::fprintf(stderr, "%s\n", text.c_str());
-    draw_status();
+    if (!finished_all_) draw_status();
   }
   void set_running(std::vector<std::string> running, std::size_t finished) {
     running_ = std::move(running);
@@ -74,7 +74,10 @@ class Reporter {
   void tick() {
     if (tty_ && Clock::now() - last_ > std::chrono::milliseconds(250)) draw_status();
   }
-  void done() { clear_status(); }
+  void done() {
+    clear_status();
+    finished_all_ = true;
+  }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
  private:
@@ -97,6 +100,7 @@ class Reporter {
   fs::path base_;
   bool tty_;
   bool shown_ = false;
+  bool finished_all_ = false;
   std::size_t finished_ = 0;
   std::vector<std::string> running_;
   Clock::time_point start_ = Clock::now();
@@ -309,7 +313,7 @@ RunSummary run_jobs(const JobGraph& g, const std::vector<std::size_t>& selected,
       const pid_t pid = spawn_job(job, opt.stage_dir, g.base_dir);
       running[pid] = {i, Clock::now()};
       status[i] = Status::Running;
-      report.line(fmt::format("[{}/{}] start {}", finished + running.size(), selected.size(), job.id));
+      report.line(fmt::format("      start {}", job.id));
       report.set_running(running_names(), finished);
     }
     if (running.empty()) break;

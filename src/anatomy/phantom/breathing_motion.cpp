@@ -5,10 +5,10 @@
 #include <limits>
 #include <numeric>
 
-#include <Eigen/SVD>
 
 #include "anatomy/totalsegmentator_ids.h"
 #include "core/distance_transform.h"
+#include "core/rigid_fit.h"
 #include "core/parallel.h"
 
 namespace pneuma::phantom {
@@ -20,24 +20,6 @@ constexpr double kMaxBlendNodes = 4e6;  // the blend grid coarsens beyond this
 constexpr double kInverseTolerance = 0.01;  // mm
 constexpr double kAbdomenDecay = 180;  // mm: how fast the abdominal descent fades with depth
 
-RigidMotion fit_rigid(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
-  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    a += from[i];
-    b += to[i];
-  }
-  a /= static_cast<double>(from.size());
-  b /= static_cast<double>(to.size());
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) H += (from[i] - a) * (to[i] - b).transpose();
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-  RigidMotion m;
-  m.R = svd.matrixV() * D * svd.matrixU().transpose();
-  m.t = b - m.R * a;
-  return m;
-}
 }  // namespace
 
 BreathingMotion::BreathingMotion(const ThoraxModel& model, const Grid& image) : m_(model) {
@@ -195,7 +177,9 @@ void BreathingMotion::set_amplitude(double s) {
       from.push_back(a);
       to.push_back(a + rib_motion_[static_cast<std::size_t>(idx)].displacement(a));
     }
-  sternum_ = fit_rigid(from, to);
+  const RigidTransform fit = fit_rigid(from, to);
+  sternum_.R = fit.R;
+  sternum_.t = fit.t;
   // The blend.
   parallel_for(blend_.size[2], [&](int k) {
     for (int j = 0; j < blend_.size[1]; ++j)

@@ -1,6 +1,5 @@
 // The thorax phantom: anatomy in range, structures whole, the 4D-CT motion invertible and
 // equal to the prescribed rib rotations.
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +14,7 @@
 #include "anatomy/phantom/phantom_render.h"
 #include "anatomy/phantom/thorax_model.h"
 #include "anatomy/totalsegmentator_ids.h"
+#include "core/rigid_fit.h"
 #include "phantom_fixture.h"
 
 using namespace pneuma;
@@ -185,21 +185,7 @@ TEST(Phantom, FieldOnEachRibIsThePrescribedRotation) {
             b.push_back(x + in.field.at(i, j, k).cast<double>());
           }
     ASSERT_GT(a.size(), 50u);
-    Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
-    for (std::size_t q = 0; q < a.size(); ++q) {
-      ca += a[q];
-      cb += b[q];
-    }
-    ca /= static_cast<double>(a.size());
-    cb /= static_cast<double>(b.size());
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    for (std::size_t q = 0; q < a.size(); ++q) H += (a[q] - ca) * (b[q] - cb).transpose();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-    const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
-    const Eigen::AngleAxisd aa(R);
-    const Eigen::Vector3d rv = aa.angle() * aa.axis();
+    const Eigen::Vector3d rv = fit_rigid(a, b).rotation_vector();
     // field stored as float: 1e-3 deg is far below what any measurement resolves
     EXPECT_LT((rv - rr.rotation_vector).norm() * 180 / 3.14159265358979, 1e-3) << ts::label_name(id);
     // quiet breathing: 1.5-3 deg per component, falling from upper to lower ribs
