@@ -23,7 +23,7 @@ target_include_directories(pneuma_itk_raw PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${
 target_include_directories(pneuma_itk_raw SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_link_libraries(pneuma_itk_raw PRIVATE fmt::fmt ${ITK_LIBRARIES})
 pneuma_warnings(pneuma_itk_raw)
-add_library(pneuma_imaging STATIC imaging/image_io.cpp)
+add_library(pneuma_imaging STATIC imaging/image_io.cpp imaging/reorient.cpp)
 target_link_libraries(pneuma_imaging PUBLIC pneuma_core PRIVATE pneuma_itk_raw)
 pneuma_warnings(pneuma_imaging)
 

@@ -54,3 +54,8 @@ pneuma_test(test_sample_data
   LABELS regression
   DEPENDS pneuma-phantom)
 target_compile_definitions(test_sample_data PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_imaging
+  SOURCES unit/imaging/image_io_test.cpp
+  LIBS pneuma_imaging pneuma_itk_raw)
+target_include_directories(test_imaging PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_imaging PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

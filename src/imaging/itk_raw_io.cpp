@@ -3,6 +3,10 @@
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 #include <itkImageFileWriter.h>
+#include <itkGDCMImageIO.h>
+#include <itkGDCMImageIOFactory.h>
+#include <itkGDCMSeriesFileNames.h>
+#include <itkImageSeriesReader.h>
 #include <itkMetaImageIOFactory.h>
 #include <itkNiftiImageIOFactory.h>
 #include <itkNrrdImageIOFactory.h>
@@ -30,6 +34,7 @@ void register_factories() {
     itk::NrrdImageIOFactory::RegisterOneFactory();
     itk::MetaImageIOFactory::RegisterOneFactory();
     itk::PNGImageIOFactory::RegisterOneFactory();
+    itk::GDCMImageIOFactory::RegisterOneFactory();
   });
 }
 
@@ -104,7 +109,99 @@ RawImage read_typed(const fs::path& file, PixelKind kind, int components) {
   return out;
 }
 
+template <typename Image>
+RawImage raw_from_image(const Image* image, PixelKind kind) {
+  using Pixel = typename Image::PixelType;
+  RawImage out;
+  out.kind = kind;
+  out.components = 1;
+  for (int a = 0; a < 3; ++a) {
+    out.grid.size[static_cast<std::size_t>(a)] = static_cast<int>(image->GetLargestPossibleRegion().GetSize()[a]);
+    out.grid.spacing[static_cast<std::size_t>(a)] = image->GetSpacing()[a];
+    out.grid.origin[static_cast<std::size_t>(a)] = image->GetOrigin()[a];
+    for (int b = 0; b < 3; ++b) out.grid.direction[static_cast<std::size_t>(3 * a + b)] = image->GetDirection()[a][b];
+  }
+  const std::size_t bytes = image->GetLargestPossibleRegion().GetNumberOfPixels() * sizeof(Pixel);
+  out.bytes.resize(bytes);
+  std::memcpy(out.bytes.data(), static_cast<const void*>(image->GetBufferPointer()), bytes);
+  return out;
+}
+
+template <typename Pixel>
+RawImage read_series(const fs::path& dir, PixelKind kind) {
+  using Image = itk::Image<Pixel, 3>;
+  auto names = itk::GDCMSeriesFileNames::New();
+  names->SetUseSeriesDetails(true);
+  names->SetDirectory(dir.string());
+  const auto& uids = names->GetSeriesUIDs();
+  if (uids.empty()) throw InputError(dir.string() + ": no DICOM series in this folder");
+  auto reader = itk::ImageSeriesReader<Image>::New();
+  auto dicom = itk::GDCMImageIO::New();
+  reader->SetImageIO(dicom);
+  reader->SetFileNames(names->GetFileNames(uids.front()));
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(fmt::format("{}: cannot read the DICOM series: {}", dir.string(), e.GetDescription()));
+  }
+  // Only the pixels and the geometry leave this function: no patient fields.
+  return raw_from_image(reader->GetOutput(), kind);
+}
+
+template <typename Pixel>
+RawImage read_file_as(const fs::path& file, PixelKind kind) {
+  using Image = itk::Image<Pixel, 3>;
+  auto reader = itk::ImageFileReader<Image>::New();
+  reader->SetFileName(file.string());
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(fmt::format("{}: cannot read image: {}", file.string(), e.GetDescription()));
+  }
+  return raw_from_image(reader->GetOutput(), kind);
+}
+
 }  // namespace
+
+RawInfo probe_raw(const fs::path& file) {
+  register_factories();
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw InputError(file.string() + ": no such file");
+  if (fs::is_directory(file, ec)) {
+    RawInfo info;
+    info.dimension = 3;
+    info.components = 1;
+    info.integer = true;
+    info.component_type = "dicom";
+    return info;
+  }
+  auto io = itk::ImageIOFactory::CreateImageIO(file.string().c_str(), itk::CommonEnums::IOFileMode::ReadMode);
+  if (!io) throw InputError(file.string() + ": not an image format Pneuma reads (NIfTI, NRRD, MetaImage, or a DICOM folder)");
+  io->SetFileName(file.string());
+  try {
+    io->ReadImageInformation();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(fmt::format("{}: cannot read the image header: {}", file.string(), e.GetDescription()));
+  }
+  RawInfo info;
+  info.dimension = static_cast<int>(io->GetNumberOfDimensions());
+  info.components = static_cast<int>(io->GetNumberOfComponents());
+  const auto t = io->GetComponentType();
+  using C = itk::IOComponentEnum;
+  info.integer = t == C::UCHAR || t == C::CHAR || t == C::USHORT || t == C::SHORT || t == C::UINT || t == C::INT ||
+                 t == C::ULONG || t == C::LONG || t == C::ULONGLONG || t == C::LONGLONG;
+  info.component_type = itk::ImageIOBase::GetComponentTypeAsString(t);
+  return info;
+}
+
+RawImage read_raw_converted(const fs::path& path, PixelKind kind) {
+  register_factories();
+  std::error_code ec;
+  const bool series = fs::is_directory(path, ec);
+  if (kind == PixelKind::Int32) return series ? read_series<std::int32_t>(path, kind) : read_file_as<std::int32_t>(path, kind);
+  if (kind == PixelKind::Float32) return series ? read_series<float>(path, kind) : read_file_as<float>(path, kind);
+  throw Error("internal: read_raw_converted takes Int32 or Float32");
+}
 
 void write_raw(const RawGrid& g, PixelKind kind, int components, const void* data, const fs::path& file) {
   if (components == 3) {
@@ -115,6 +212,7 @@ void write_raw(const RawGrid& g, PixelKind kind, int components, const void* dat
   switch (kind) {
     case PixelKind::UInt8: write_typed<std::uint8_t>(g, data, file); break;
     case PixelKind::Int16: write_typed<std::int16_t>(g, data, file); break;
+    case PixelKind::Int32: write_typed<std::int32_t>(g, data, file); break;
     case PixelKind::Float32: write_typed<float>(g, data, file); break;
   }
 }
@@ -124,6 +222,7 @@ RawImage read_raw(const fs::path& file, PixelKind kind, int components) {
   switch (kind) {
     case PixelKind::UInt8: return read_typed<std::uint8_t>(file, kind, 1);
     case PixelKind::Int16: return read_typed<std::int16_t>(file, kind, 1);
+    case PixelKind::Int32: return read_typed<std::int32_t>(file, kind, 1);
     case PixelKind::Float32: return read_typed<float>(file, kind, 1);
   }
   throw Error("internal: pixel kind");

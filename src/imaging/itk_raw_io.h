@@ -4,11 +4,12 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace pneuma::imaging::detail {
 
-enum class PixelKind { UInt8, Int16, Float32 };
+enum class PixelKind { UInt8, Int16, Int32, Float32 };
 
 struct RawGrid {
   std::array<int, 3> size{0, 0, 0};
@@ -27,6 +28,19 @@ struct RawImage {
 // 3D scalar or vector image (components 1 or 3); the file type follows the extension.
 void write_raw(const RawGrid& grid, PixelKind kind, int components, const void* data, const std::filesystem::path& file);
 RawImage read_raw(const std::filesystem::path& file, PixelKind kind, int components);
+// What a file holds, before reading it all.
+struct RawInfo {
+  int dimension = 0;
+  int components = 0;
+  bool integer = false;
+  std::string component_type;  // ITK's name, e.g. "unsigned_char", "float"
+};
+RawInfo probe_raw(const std::filesystem::path& file);
+
+// Reads any scalar 3D image converted to the given kind (Int32 for labels, Float32 for
+// intensities); `path` may be a DICOM series folder (the first series in it).
+RawImage read_raw_converted(const std::filesystem::path& path, PixelKind kind);
+
 void write_png_rgb_raw(const std::uint8_t* rgb, int width, int height, const std::filesystem::path& file);
 
 }  // namespace pneuma::imaging::detail
