@@ -22,4 +22,19 @@ steps:
       report: phantom/phantom_report.json
       pictures: phantom/pictures
 
-default: [phantom]
+  # The segmentation in Pneuma's label schema, completed with what CT cannot see:
+  # intercostal layers, diaphragm (costal, crural, central tendon), pleural layer, abdomen.
+  labels:
+    stage: labels
+    inputs:
+      segmentation: "${case.segmentation}"
+      ct: "${case.ct}"
+    outputs:
+      tissue: labels/tissue.nii.gz
+      labels: labels/labels.json
+      report: labels/labels_report.json
+      overlays: labels/overlays
+    params:
+      spacing: 1.5
+
+default: [labels, phantom]

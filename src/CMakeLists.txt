@@ -45,3 +45,12 @@ add_library(pneuma_anatomy STATIC
   anatomy/phantom/phantom_render.cpp anatomy/phantom/ground_truth.cpp anatomy/phantom/phantom_checks.cpp)
 target_link_libraries(pneuma_anatomy PUBLIC pneuma_core nlohmann_json::nlohmann_json)
 pneuma_warnings(pneuma_anatomy)
+
+# Completing a segmentation into Pneuma's label schema (the labels stage's work).
+add_library(pneuma_completion STATIC
+  anatomy/label_schema.cpp
+  anatomy/completion/label_import.cpp anatomy/completion/volume_ops.cpp anatomy/completion/rib_numbering.cpp
+  anatomy/completion/cartilage.cpp anatomy/completion/body_and_pleura.cpp anatomy/completion/diaphragm.cpp
+  anatomy/completion/intercostal.cpp anatomy/completion/labels_pipeline.cpp)
+target_link_libraries(pneuma_completion PUBLIC pneuma_io pneuma_anatomy PRIVATE pneuma_imaging)
+pneuma_warnings(pneuma_completion)

@@ -13,5 +13,6 @@ const StageSpec* find_stage(const std::string& name);
 // The specs, one per stage folder.
 const StageSpec& selftest_stage_spec();
 const StageSpec& phantom_stage_spec();
+const StageSpec& labels_stage_spec();
 
 }  // namespace pneuma

@@ -59,3 +59,14 @@ pneuma_test(test_imaging
   LIBS pneuma_imaging pneuma_itk_raw)
 target_include_directories(test_imaging PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_imaging PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_completion
+  SOURCES unit/completion/completion_test.cpp
+  LIBS pneuma_completion pneuma_imaging pneuma_itk_raw pneuma_anatomy)
+target_include_directories(test_completion PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_completion PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_labels_stage
+  SOURCES pipeline/labels_stage_test.cpp
+  LIBS pneuma_imaging pneuma_stage_catalog
+  LABELS pipeline
+  DEPENDS pneuma-labels)
+target_compile_definitions(test_labels_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,299 @@
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "anatomy/completion/completion.h"
+#include "anatomy/completion/volume_ops.h"
+#include "anatomy/label_schema.h"
+
+namespace pneuma::completion {
+
+namespace {
+
+bool thoracic_content(std::uint8_t l) {
+  return schema::is_lung(l) || l == schema::kPleuraLeft || l == schema::kPleuraRight || l == schema::kHeart;
+}
+bool replaceable(std::uint8_t l) { return l == schema::kBackground || l == schema::kSoftTissue || l == schema::kAbdomen; }
+
+// 2D morphology on a column mask by a disc of radius r (mm).
+std::vector<char> dilate2d(const Grid& g, const std::vector<char>& m, double r) {
+  const int nx = g.size[0], ny = g.size[1];
+  std::vector<char> out(m.size(), 0);
+  const int ri = static_cast<int>(std::ceil(r / g.spacing.x())), rj = static_cast<int>(std::ceil(r / g.spacing.y()));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (!m[static_cast<std::size_t>(j * nx + i)]) continue;
+      for (int dj = -rj; dj <= rj; ++dj)
+        for (int di = -ri; di <= ri; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+          if (std::hypot(di * g.spacing.x(), dj * g.spacing.y()) <= r) out[static_cast<std::size_t>(b * nx + a)] = 1;
+        }
+    }
+  return out;
+}
+std::vector<char> erode2d(const Grid& g, const std::vector<char>& m, double r) {
+  std::vector<char> inv(m.size());
+  for (std::size_t s = 0; s < m.size(); ++s) inv[s] = !m[s];
+  auto d = dilate2d(g, inv, r);
+  for (auto& x : d) x = !x;
+  return d;
+}
+
+}  // namespace
+
+nlohmann::json add_diaphragm_and_abdomen(LabelVolume& labels, const std::vector<char>& body, const CompletionParams& p) {
+  const Grid& g = labels.grid;
+  const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  const std::size_t ncol = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  nlohmann::json report;
+  // 1. The lowest thoracic voxel of every column: the lung bases and the heart's underside.
+  std::vector<double> base(ncol, -1);
+  std::vector<char> footprint(ncol, 0), heart_fp(ncol, 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      for (int k = 0; k < nz; ++k) {
+        const std::uint8_t l = labels.at(i, j, k);
+        if (thoracic_content(l)) {
+          base[static_cast<std::size_t>(j * nx + i)] = k;
+          footprint[static_cast<std::size_t>(j * nx + i)] = 1;
+          if (l == schema::kHeart) heart_fp[static_cast<std::size_t>(j * nx + i)] = 1;
+          break;
+        }
+      }
+  if (std::none_of(footprint.begin(), footprint.end(), [](char c) { return c; })) {
+    report["built"] = false;
+    report["why"] = "no lungs or heart to rest on";
+    return report;
+  }
+  // 2. The sheet's extent: the footprint closed (gaps between lungs and heart) and grown to the wall.
+  std::vector<char> domain = erode2d(g, dilate2d(g, footprint, 30), 30);
+  for (std::size_t s = 0; s < ncol; ++s) domain[s] |= footprint[s];
+  domain = dilate2d(g, domain, p.diaphragm_margin);
+  // 3. Heights where no lung or heart is above (the mediastinum, the rim): the lowest known
+  // base within 30 mm, so the sheet runs under the lungs' deepest edges and never rises into
+  // the mediastinum.
+  std::vector<double> h = base;
+  {
+    const int ri = static_cast<int>(std::ceil(30 / g.spacing.x())), rj = static_cast<int>(std::ceil(30 / g.spacing.y()));
+    // Under the heart alone, the sheet is no higher than the lung bases around: where the
+    // heart's underside curves up (dorsally, at its edges) the mediastinum lies between them.
+    std::vector<double> lung_base(ncol, -1);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        for (int k = 0; k < nz; ++k) {
+          const std::uint8_t l = labels.at(i, j, k);
+          if (schema::is_lung(l) || l == schema::kPleuraLeft || l == schema::kPleuraRight) {
+            lung_base[static_cast<std::size_t>(j * nx + i)] = k;
+            break;
+          }
+        }
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t s = static_cast<std::size_t>(j * nx + i);
+        if (!footprint[s] || lung_base[s] >= 0) continue;
+        for (int dj = -rj; dj <= rj; ++dj)
+          for (int di = -ri; di <= ri; ++di) {
+            const int a = i + di, b = j + dj;
+            if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+            const double lb = lung_base[static_cast<std::size_t>(b * nx + a)];
+            if (lb >= 0 && lb < h[s]) h[s] = lb;
+          }
+      }
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t s = static_cast<std::size_t>(j * nx + i);
+        if (!domain[s] || footprint[s]) continue;
+        double low = -1;
+        for (int dj = -rj; dj <= rj; ++dj)
+          for (int di = -ri; di <= ri; ++di) {
+            const int a = i + di, b = j + dj;
+            if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+            const std::size_t t = static_cast<std::size_t>(b * nx + a);
+            if (footprint[t] && (low < 0 || h[t] < low)) low = h[t];
+          }
+        h[s] = low;
+      }
+    // what is still unknown takes the nearest known height
+    std::deque<std::size_t> q;
+    for (std::size_t s = 0; s < ncol; ++s)
+      if (domain[s] && h[s] >= 0) q.push_back(s);
+    while (!q.empty()) {
+      const std::size_t s = q.front();
+      q.pop_front();
+      const int i = static_cast<int>(s % static_cast<std::size_t>(nx)), j = static_cast<int>(s / static_cast<std::size_t>(nx));
+      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& d : nb) {
+        const int a = i + d[0], b = j + d[1];
+        if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+        const std::size_t t = static_cast<std::size_t>(b * nx + a);
+        if (domain[t] && h[t] < 0) {
+          h[t] = h[s];
+          q.push_back(t);
+        }
+      }
+    }
+  }
+  // 4. The sheet below those heights.
+  const int thick = std::max(2, static_cast<int>(std::lround(p.diaphragm_thickness / g.spacing.z())));
+  std::vector<int> sheet_top(ncol, -1);
+  std::size_t sheet_voxels = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t s = static_cast<std::size_t>(j * nx + i);
+      if (!domain[s] || h[s] < 0) continue;
+      const int top = static_cast<int>(std::floor(h[s])) - 1;
+      sheet_top[s] = top;
+      for (int k = top; k > top - thick && k >= 0; --k) {
+        const std::size_t v = g.index(i, j, k);
+        if (!body[v] || !replaceable(labels.data[v])) continue;
+        labels.data[v] = schema::kDiaphragmCostal;
+        ++sheet_voxels;
+      }
+    }
+  // 5. Crura: beside the lumbar vertebrae (right L1-L3, left L1-L2), ventral to their centre,
+  // below the sheet.
+  std::size_t crural = 0;
+  {
+    std::vector<char> lumbar(labels.data.size(), 0);
+    std::vector<int> slice_level(static_cast<std::size_t>(nz), 0);  // which of L1-L3 a slice cuts
+    std::vector<std::map<int, std::size_t>> per_slice(static_cast<std::size_t>(nz));
+    std::map<int, std::pair<double, double>> y_acc;
+    for (std::size_t v = 0; v < labels.data.size(); ++v) {
+      const std::uint8_t l = labels.data[v];
+      if (l < schema::vertebra(13) || l > schema::vertebra(15)) continue;
+      lumbar[v] = 1;
+      const auto c = voxel_of(g, v);
+      ++per_slice[static_cast<std::size_t>(c[2])][l - 19];
+      auto& a = y_acc[l - 19];
+      a.first += g.point(c[0], c[1], c[2]).y();
+      a.second += 1;
+    }
+    for (int k = 0; k < nz; ++k) {
+      std::size_t best = 0;
+      for (const auto& [L, n] : per_slice[static_cast<std::size_t>(k)])
+        if (n > best) {
+          best = n;
+          slice_level[static_cast<std::size_t>(k)] = L;
+        }
+    }
+    if (!y_acc.empty()) {
+      const auto d = distance_to(g, lumbar);
+      for (std::size_t v = 0; v < labels.data.size(); ++v) {
+        if (d.data[v] > p.crus_reach || !body[v] || !replaceable(labels.data[v])) continue;
+        const auto c = voxel_of(g, v);
+        const int level = slice_level[static_cast<std::size_t>(c[2])];
+        if (level == 0) continue;
+        const Eigen::Vector3d x = g.point(c[0], c[1], c[2]);
+        if (x.x() > 0 && level > 14) continue;  // the left crus reaches L2 only
+        const auto& a = y_acc[level];
+        if (x.y() > a.first / a.second) continue;  // ventral half only
+        const std::size_t s = static_cast<std::size_t>(c[1] * nx + c[0]);
+        if (sheet_top[s] >= 0 && c[2] > sheet_top[s]) continue;
+        labels.data[v] = schema::kDiaphragmCrural;
+        ++crural;
+      }
+    }
+  }
+  // 6. Central tendon: the sheet columns nearest its centre (under the heart, else ventral-central).
+  Eigen::Vector2d centre(0, 0);
+  {
+    double n = 0, ymin = 1e30, ymax = -1e30;
+    bool heart = std::any_of(heart_fp.begin(), heart_fp.end(), [](char c) { return c; });
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t s = static_cast<std::size_t>(j * nx + i);
+        if (!(heart ? heart_fp[s] : domain[s])) continue;
+        const auto pt = g.point(i, j, 0);
+        centre += Eigen::Vector2d(pt.x(), pt.y());
+        ++n;
+        ymin = std::min(ymin, pt.y());
+        ymax = std::max(ymax, pt.y());
+      }
+    centre /= std::max(1.0, n);
+    if (!heart) centre.y() -= 0.2 * (ymax - ymin);
+  }
+  std::vector<std::pair<double, std::size_t>> cols;
+  for (std::size_t s = 0; s < ncol; ++s)
+    if (sheet_top[s] >= 0) {
+      const int i = static_cast<int>(s % static_cast<std::size_t>(nx)), j = static_cast<int>(s / static_cast<std::size_t>(nx));
+      const auto pt = g.point(i, j, 0);
+      cols.emplace_back(std::hypot(pt.x() - centre.x(), pt.y() - centre.y()), s);
+    }
+  std::sort(cols.begin(), cols.end());
+  const std::size_t n_tendon = static_cast<std::size_t>(p.central_tendon_fraction * static_cast<double>(cols.size()));
+  std::size_t tendon = 0;
+  for (std::size_t c = 0; c < n_tendon; ++c) {
+    const std::size_t s = cols[c].second;
+    const int i = static_cast<int>(s % static_cast<std::size_t>(nx)), j = static_cast<int>(s / static_cast<std::size_t>(nx));
+    for (int k = sheet_top[s]; k > sheet_top[s] - thick && k >= 0; --k)
+      if (labels.at(i, j, k) == schema::kDiaphragmCostal) {
+        labels.at(i, j, k) = schema::kCentralTendon;
+        ++tendon;
+      }
+  }
+  // 7. The abdomen: what lies below the sheet inside the body (away from the skin), and the
+  // abdominal organs the segmentation named.
+  const auto skin = distance_to(g, [&] {
+    std::vector<char> out(labels.data.size());
+    for (std::size_t v = 0; v < out.size(); ++v) out[v] = !body[v];
+    return out;
+  }());
+  int lowest_sheet = nz;
+  for (std::size_t s = 0; s < ncol; ++s)
+    if (sheet_top[s] >= 0) lowest_sheet = std::min(lowest_sheet, sheet_top[s] - thick);
+  std::size_t abdomen = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t v = g.index(i, j, k);
+        std::uint8_t& l = labels.data[v];
+        if (!body[v] || !(l == schema::kBackground || l == schema::kSoftTissue || l == schema::kAbdomen)) continue;
+        const std::size_t s = static_cast<std::size_t>(j * nx + i);
+        const bool below_sheet = sheet_top[s] >= 0 ? k <= sheet_top[s] - thick : k < lowest_sheet;
+        if (below_sheet && (l == schema::kAbdomen || skin.data[v] >= 15)) {
+          l = schema::kAbdomen;
+          ++abdomen;
+        } else if (l == schema::kAbdomen) {
+          l = schema::kSoftTissue;  // an organ above the sheet (should not happen): soft tissue
+        }
+      }
+  // 8. Where the lung base is steep (the costophrenic recesses) the abdomen of one column can
+  // touch the lung of the next: those abdomen voxels, and the next layers behind them up to the
+  // sheet's thickness, become diaphragm, so the sheet is closed.
+  std::size_t closed = 0;
+  std::vector<char> fresh(labels.data.size(), 0);
+  for (int pass = 0; pass < thick; ++pass) {
+    std::vector<std::size_t> turn;
+    for (std::size_t v = 0; v < labels.data.size(); ++v) {
+      if (labels.data[v] != schema::kAbdomen) continue;
+      const auto c = voxel_of(g, v);
+      for (const auto& d : kFaces) {
+        const int a = c[0] + d[0], b = c[1] + d[1], e = c[2] + d[2];
+        if (!g.contains(a, b, e)) continue;
+        const std::size_t n = g.index(a, b, e);
+        if ((pass == 0 && thoracic_content(labels.data[n])) || (pass > 0 && fresh[n] == pass)) {
+          turn.push_back(v);
+          break;
+        }
+      }
+    }
+    for (std::size_t v : turn) {
+      labels.data[v] = schema::kDiaphragmCostal;
+      fresh[v] = static_cast<char>(pass + 1);
+    }
+    closed += turn.size();
+    abdomen -= turn.size();
+  }
+  report["built"] = true;
+  report["closing_voxels"] = closed;
+  report["sheet_columns"] = cols.size();
+  report["thickness_voxels"] = thick;
+  report["costal_voxels"] = sheet_voxels - tendon;
+  report["central_tendon_voxels"] = tendon;
+  report["crural_voxels"] = crural;
+  report["abdomen_voxels"] = abdomen;
+  return report;
+}
+
+}  // namespace pneuma::completion
