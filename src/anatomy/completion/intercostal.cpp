@@ -75,9 +75,21 @@ bool free_voxel(std::uint8_t l) { return l == schema::kBackground || l == schema
 nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& body, const CompletionParams& p) {
   const Grid& g = labels.grid;
   nlohmann::json report = nlohmann::json::object();
-  const Volume<float> d_lung = distance_to_labels(labels, [](std::uint8_t l) {
-    return schema::is_lung(l) || l == schema::kPleuraLeft || l == schema::kPleuraRight;
-  });
+  // Depth below the inner chest wall: the distance to the lungs; without lungs (a partial
+  // segmentation), the depth below the skin counted inwards.
+  const bool have_lungs = std::any_of(labels.data.begin(), labels.data.end(), [](std::uint8_t l) { return schema::is_lung(l); });
+  Volume<float> d_lung;
+  if (have_lungs) {
+    d_lung = distance_to_labels(labels, [](std::uint8_t l) {
+      return schema::is_lung(l) || l == schema::kPleuraLeft || l == schema::kPleuraRight;
+    });
+  } else {
+    std::vector<char> outside(body.size());
+    for (std::size_t v = 0; v < body.size(); ++v) outside[v] = !body[v];
+    d_lung = distance_to(g, outside);
+    for (auto& d : d_lung.data) d = 1000.f - d;
+  }
+  report["depth_reference"] = have_lungs ? "lungs" : "skin (no lungs)";
   const Volume<float> d_vert = distance_to_labels(labels, [](std::uint8_t l) { return schema::is_vertebra(l); });
   const bool have_vertebrae = std::any_of(labels.data.begin(), labels.data.end(), [](std::uint8_t l) { return schema::is_vertebra(l); });
   // Bounding boxes of each rib with its cartilage.

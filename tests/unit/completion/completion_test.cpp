@@ -360,3 +360,43 @@ TEST(LabelsPipeline, EmptyAndUnknownInputsAreRefused) {
     EXPECT_NE(std::string(e.what()).find("999"), std::string::npos) << e.what();
   }
 }
+
+TEST(Completion, MissingCartilageIsBuiltToTheSternum) {
+  Grid g;
+  g.size = {60, 30, 20};
+  g.spacing = Eigen::Vector3d::Constant(1.0);
+  LabelVolume l(g, schema::kBackground);
+  for (int k = 8; k < 12; ++k)
+    for (int j = 10; j < 20; ++j) {
+      for (int i = 28; i < 32; ++i) l.at(i, j, k) = schema::kSternum;  // midline
+      for (int i = 45; i < 58; ++i) l.at(i, 14, k) = schema::rib(1, 3);  // a left rib ending 13 mm from it
+    }
+  for (int i = 0; i < 4; ++i) l.at(30 + i - 2, 5, 10) = schema::vertebra(3);  // fixes the midline
+  const auto notes = build_missing_cartilage(l, CompletionParams{});
+  ASSERT_EQ(notes.size(), 1u);
+  const auto c = counts(l);
+  ASSERT_GT(c.count(schema::cartilage(1, 3)) ? c.at(schema::cartilage(1, 3)) : 0u, 20u);
+  EXPECT_EQ(l.at(38, 14, 10), schema::cartilage(1, 3)) << "the gap between rib end and sternum is bridged";
+}
+
+TEST(LabelsPipeline, RealDicomSeriesWithItsSegmentation) {
+  const fs::path dir = fs::path(PNEUMA_SOURCE_DIR) / ".." / "shared" / "data" / "totalsegmentator";
+  if (!fs::exists(dir / "example_seg_dicom.nii.gz")) GTEST_SKIP() << "../shared/data is absent: DICOM completion not tested";
+  std::string orientation;
+  const auto seg = imaging::read_label_image(dir / "example_seg_dicom.nii.gz", &orientation);
+  EXPECT_EQ(orientation, "LAS");
+  const auto ct = imaging::read_intensity_image(dir / "example_ct_dicom");
+  ASSERT_TRUE(ct.grid.size == seg.grid.size);
+  LabelsOptions opt;
+  EXPECT_THROW(build_tissue_labels(seg, &ct, totalsegmentator_map(), opt), InputError);
+  opt.allow_partial = true;
+  const LabelsResult r = build_tissue_labels(seg, &ct, totalsegmentator_map(), opt);
+  const auto c = counts(r.tissue);
+  for (int side : {1, -1})
+    for (int k = 6; k <= 10; ++k) {
+      EXPECT_GT(c.count(schema::external_intercostal(side, k)) ? c.at(schema::external_intercostal(side, k)) : 0u, 0u) << side << k;
+      EXPECT_GT(c.count(schema::internal_intercostal(side, k)) ? c.at(schema::internal_intercostal(side, k)) : 0u, 0u) << side << k;
+    }
+  for (const char* m : {"heart", "sternum", "rib_left_1", "lung_left"})
+    EXPECT_NE(std::find(r.missing.begin(), r.missing.end(), m), r.missing.end()) << m;
+}
