@@ -80,35 +80,6 @@ void write_typed(const RawGrid& g, const void* data, const fs::path& file) {
   write_itk(image.GetPointer(), file);
 }
 
-template <typename Pixel>
-RawImage read_typed(const fs::path& file, PixelKind kind, int components) {
-  register_factories();
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
-  using Image = itk::Image<Pixel, 3>;
-  auto reader = itk::ImageFileReader<Image>::New();
-  reader->SetFileName(file.string());
-  try {
-    reader->Update();
-  } catch (const itk::ExceptionObject& e) {
-    throw InputError(fmt::format("{}: cannot read image: {}", file.string(), e.GetDescription()));
-  }
-  typename Image::Pointer image = reader->GetOutput();
-  RawImage out;
-  out.kind = kind;
-  out.components = components;
-  for (int a = 0; a < 3; ++a) {
-    out.grid.size[static_cast<std::size_t>(a)] = static_cast<int>(image->GetLargestPossibleRegion().GetSize()[a]);
-    out.grid.spacing[static_cast<std::size_t>(a)] = image->GetSpacing()[a];
-    out.grid.origin[static_cast<std::size_t>(a)] = image->GetOrigin()[a];
-    for (int b = 0; b < 3; ++b) out.grid.direction[static_cast<std::size_t>(3 * a + b)] = image->GetDirection()[a][b];
-  }
-  const std::size_t bytes = image->GetLargestPossibleRegion().GetNumberOfPixels() * sizeof(Pixel);
-  out.bytes.resize(bytes);
-  std::memcpy(out.bytes.data(), static_cast<const void*>(image->GetBufferPointer()), bytes);
-  return out;
-}
-
 template <typename Image>
 RawImage raw_from_image(const Image* image, PixelKind kind) {
   using Pixel = typename Image::PixelType;
@@ -159,6 +130,16 @@ RawImage read_file_as(const fs::path& file, PixelKind kind) {
     throw InputError(fmt::format("{}: cannot read image: {}", file.string(), e.GetDescription()));
   }
   return raw_from_image(reader->GetOutput(), kind);
+}
+
+template <typename Pixel>
+RawImage read_typed(const fs::path& file, PixelKind kind, int components) {
+  register_factories();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
+  RawImage out = read_file_as<Pixel>(file, kind);
+  out.components = components;
+  return out;
 }
 
 }  // namespace

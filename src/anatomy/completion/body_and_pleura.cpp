@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "anatomy/completion/completion.h"
+#include "core/gaussian_blur.h"
 #include "anatomy/completion/volume_ops.h"
 #include "anatomy/label_schema.h"
 
@@ -34,32 +35,11 @@ void smooth_lungs(LabelVolume& labels, double sigma_mm) {
   // Gaussian-smoothed mask, thresholded at one half, gives the same surface whatever the
   // input spacing (and a shell of one voxel of the same volume). Voxels of other structures
   // are never taken.
-  const Grid& g = labels.grid;
   for (const std::uint8_t lung : {schema::kLungLeft, schema::kLungRight}) {
-    std::vector<float> f(labels.data.size());
-    for (std::size_t v = 0; v < f.size(); ++v) f[v] = labels.data[v] == lung ? 1.f : 0.f;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double s = sigma_mm / g.spacing[axis];
-      const int r = std::max(1, static_cast<int>(std::ceil(3 * s)));
-      std::vector<double> k(static_cast<std::size_t>(2 * r + 1));
-      double total = 0;
-      for (int i = -r; i <= r; ++i) total += (k[static_cast<std::size_t>(i + r)] = std::exp(-0.5 * i * i / (s * s)));
-      for (auto& x : k) x /= total;
-      std::vector<float> out(f.size());
-      for (int kz = 0; kz < g.size[2]; ++kz)
-        for (int j = 0; j < g.size[1]; ++j)
-          for (int i = 0; i < g.size[0]; ++i) {
-            int idx[3] = {i, j, kz};
-            const int c = idx[axis];
-            double acc = 0;
-            for (int o = -r; o <= r; ++o) {
-              idx[axis] = std::clamp(c + o, 0, g.size[static_cast<std::size_t>(axis)] - 1);
-              acc += k[static_cast<std::size_t>(o + r)] * f[g.index(idx[0], idx[1], idx[2])];
-            }
-            out[g.index(i, j, kz)] = static_cast<float>(acc);
-          }
-      f.swap(out);
-    }
+    Volume<float> mask(labels.grid, 0.f);
+    for (std::size_t v = 0; v < mask.data.size(); ++v) mask.data[v] = labels.data[v] == lung ? 1.f : 0.f;
+    gaussian_blur(mask, sigma_mm);
+    const std::vector<float>& f = mask.data;
     for (std::size_t v = 0; v < f.size(); ++v) {
       if (labels.data[v] == lung && f[v] < 0.5f) labels.data[v] = schema::kBackground;
       else if (labels.data[v] == schema::kBackground && f[v] >= 0.5f) labels.data[v] = lung;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "anatomy/phantom/phantom_checks.h"
+#include "core/gaussian_blur.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 
@@ -15,37 +16,6 @@ std::uint64_t splitmix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
   return x ^ (x >> 31);
-}
-
-// Separable Gaussian blur (sigma in mm), clamped at the borders.
-void blur(Volume<float>& v, double sigma) {
-  if (sigma <= 0) return;
-  const Grid& g = v.grid;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double s = sigma / g.spacing[axis];
-    if (s < 0.05) continue;
-    const int r = std::max(1, static_cast<int>(std::ceil(3 * s)));
-    std::vector<double> k(static_cast<std::size_t>(2 * r + 1));
-    double total = 0;
-    for (int i = -r; i <= r; ++i) total += (k[static_cast<std::size_t>(i + r)] = std::exp(-0.5 * i * i / (s * s)));
-    for (auto& x : k) x /= total;
-    std::vector<float> out(v.data.size());
-    const int n = g.size[axis];
-    parallel_for(g.size[2], [&](int kz) {
-      for (int j = 0; j < g.size[1]; ++j)
-        for (int i = 0; i < g.size[0]; ++i) {
-          int idx[3] = {i, j, kz};
-          const int c = idx[axis];
-          double acc = 0;
-          for (int o = -r; o <= r; ++o) {
-            idx[axis] = std::clamp(c + o, 0, n - 1);
-            acc += k[static_cast<std::size_t>(o + r)] * v.data[g.index(idx[0], idx[1], idx[2])];
-          }
-          out[g.index(i, j, kz)] = static_cast<float>(acc);
-        }
-    });
-    v.data.swap(out);
-  }
 }
 
 }  // namespace
@@ -125,7 +95,7 @@ Volume<std::int16_t> render_ct(const ThoraxModel& model, const Grid& grid, const
       }
   }, [&](int done) { progress.update(done); });
   progress.finish();
-  blur(hu, p.psf_sigma);
+  gaussian_blur(hu, p.psf_sigma);
   Volume<std::int16_t> out(grid, 0);
   for (std::size_t v = 0; v < hu.data.size(); ++v) {
     const double value = hu.data[v] + p.noise_hu * gaussian_noise(p.seed, noise_stream, v);
