@@ -131,13 +131,13 @@ Volume<T> to_lps(const OrientedGrid& g, const std::vector<T>& data, bool interpo
 }
 
 template <typename T>
-Volume<T> resample_nearest(const Volume<T>& in, double spacing) {
+Volume<T> resample_nearest(const Volume<T>& in, const Eigen::Vector3d& spacing) {
   Grid out;
   out.origin = in.grid.origin;
-  out.spacing = Eigen::Vector3d::Constant(spacing);
+  out.spacing = spacing;
   for (int a = 0; a < 3; ++a)
     out.size[static_cast<std::size_t>(a)] =
-        static_cast<int>(std::floor((in.grid.size[static_cast<std::size_t>(a)] - 1) * in.grid.spacing[a] / spacing + 1e-9)) + 1;
+        static_cast<int>(std::floor((in.grid.size[static_cast<std::size_t>(a)] - 1) * in.grid.spacing[a] / spacing[a] + 1e-9)) + 1;
   Volume<T> v(out);
   for (int k = 0; k < out.size[2]; ++k)
     for (int j = 0; j < out.size[1]; ++j)
@@ -172,7 +172,7 @@ Volume<float> resample_linear(const Volume<float>& in, const Grid& target, float
 
 template Volume<std::int32_t> to_lps(const OrientedGrid&, const std::vector<std::int32_t>&, bool);
 template Volume<float> to_lps(const OrientedGrid&, const std::vector<float>&, bool);
-template Volume<std::int32_t> resample_nearest(const Volume<std::int32_t>&, double);
-template Volume<std::uint8_t> resample_nearest(const Volume<std::uint8_t>&, double);
+template Volume<std::int32_t> resample_nearest(const Volume<std::int32_t>&, const Eigen::Vector3d&);
+template Volume<std::uint8_t> resample_nearest(const Volume<std::uint8_t>&, const Eigen::Vector3d&);
 
 }  // namespace pneuma::imaging

@@ -26,7 +26,11 @@ Volume<T> to_lps(const OrientedGrid& g, const std::vector<T>& data, bool interpo
 // Nearest-neighbour resampling of labels to an isotropic spacing over the same extent
 // (no label bleeding: every output voxel takes the label at its centre).
 template <typename T>
-Volume<T> resample_nearest(const Volume<T>& in, double spacing);
+Volume<T> resample_nearest(const Volume<T>& in, const Eigen::Vector3d& spacing);
+template <typename T>
+Volume<T> resample_nearest(const Volume<T>& in, double spacing) {
+  return resample_nearest(in, Eigen::Vector3d::Constant(spacing));
+}
 
 // Trilinear resampling of an intensity image onto another grid (outside: `outside`).
 Volume<float> resample_linear(const Volume<float>& in, const Grid& target, float outside);

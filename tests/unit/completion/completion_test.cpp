@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "imaging/image_io.h"
 #include "imaging/itk_raw_io.h"
+#include "imaging/reorient.h"
 #include "test_support.h"
 #include "io/yaml_reader.h"
 
@@ -316,10 +317,24 @@ TEST(LabelsPipeline, SameTissueVolumesWhateverTheInputOrientationGridOrMap) {
     EXPECT_NEAR(custom.at(tissue), base.at(tissue), 0.03 * base.at(tissue)) << tissue << " (custom map)";
     EXPECT_NEAR(anisotropic.at(tissue), base.at(tissue), 0.03 * base.at(tissue)) << tissue << " (anisotropic)";
   }
-  for (const char* tissue : {"external_intercostal", "internal_intercostal", "diaphragm_costal", "abdomen"}) {
-    EXPECT_NEAR(custom.at(tissue), base.at(tissue), 0.03 * base.at(tissue)) << tissue << " (custom map)";
-    std::cout << tissue << ": " << base.at(tissue) << " mL; from 2x2x4 mm input " << anisotropic.at(tissue) << " mL\n";
+  // (d) the same segmentation resampled anisotropically (nearest neighbour, 2 x 2.5 x 3.5 mm),
+  // the CT with it: every tissue of 100 mL or more, imported or derived, within 3 %. (Thin
+  // small classes change with the input itself: nearest-neighbour resampling alone moves the
+  // costal cartilages' volume by 5 %.)
+  const Eigen::Vector3d aniso_spacing(2.0, 2.5, 3.5);
+  const auto rseg = imaging::resample_nearest(s.seg, aniso_spacing);
+  const auto rct = imaging::resample_linear(s.ct, rseg.grid, -1000.f);
+  const auto resampled = tissue_volumes(build_tissue_labels(rseg, &rct, totalsegmentator_map(), fast_options()).tissue);
+  for (const auto& [tissue, ml] : base) {
+    if (tissue == "background") continue;
+    EXPECT_NEAR(custom.at(tissue), ml, 0.03 * ml) << tissue << " (custom map)";
+    if (ml >= 100) EXPECT_NEAR(resampled.at(tissue), ml, 0.03 * ml) << tissue << " (resampled 2 x 2.5 x 3.5 mm)";
+    else std::cout << tissue << ": " << ml << " mL; resampled " << resampled.at(tissue) << " mL\n";
   }
+  // A phantom rendered at 2 x 2 x 4 mm holds less detail: its derived thin layers move more.
+  for (const char* tissue : {"external_intercostal", "internal_intercostal", "diaphragm_costal", "abdomen"})
+    std::cout << tissue << ": " << base.at(tissue) << " mL; resampled " << resampled.at(tissue) << " mL; rendered at 2x2x4 mm "
+              << anisotropic.at(tissue) << " mL\n";
 }
 
 TEST(LabelsPipeline, RealTotalSegmentatorLowerThorax) {
