@@ -54,3 +54,8 @@ add_library(pneuma_completion STATIC
   anatomy/completion/intercostal.cpp anatomy/completion/labels_pipeline.cpp)
 target_link_libraries(pneuma_completion PUBLIC pneuma_io pneuma_anatomy PRIVATE pneuma_imaging)
 pneuma_warnings(pneuma_completion)
+
+# CGAL adapter (one translation unit: Mesh_3 costs ~1 min and ~4 GB to compile at -O3).
+add_library(pneuma_meshing STATIC meshing/cgal_image_mesher.cpp meshing/mesh_quality.cpp)
+target_link_libraries(pneuma_meshing PUBLIC pneuma_core PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
+pneuma_warnings(pneuma_meshing)

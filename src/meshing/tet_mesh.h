@@ -1,0 +1,59 @@
+#pragma once
+// A conforming multi-material tetrahedral mesh: points in mm (LPS), tetrahedra with the
+// label of the tissue they fill, and every boundary or interface triangle with the labels on
+// its two sides (0 outside).
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/volume.h"
+
+namespace pneuma::meshing {
+
+struct TetMesh {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 4>> tets;      // positively oriented
+  std::vector<int> tet_label;
+  std::vector<std::array<int, 3>> triangles;  // boundary and interface facets
+  std::vector<std::array<int, 2>> triangle_labels;  // (side the normal points away from, other side)
+};
+
+struct MeshCriteria {
+  double facet_angle = 25;            // degrees, lower bound
+  double facet_size = 4;              // mm, upper bound on surface Delaunay balls
+  double facet_distance = 1;          // mm, surface approximation error
+  double cell_radius_edge_ratio = 3;  // upper bound
+  double cell_size = 8;               // mm, default for every label
+  std::map<int, double> cell_size_per_label;  // finer for thin layers and ribs
+  double size_scale = 1;              // multiplies every size
+  // Sliver perturbation and exudation are off by default: CGAL's exuder orders cells of equal
+  // priority by their addresses, so its result changes from run to run (seen: a second call in
+  // the same process gives another mesh). Refinement alone is reproducible with a fixed seed.
+  bool perturb = false;
+  bool exude = false;
+  unsigned seed = 1;
+};
+
+// CGAL Mesh_3 on the labelled image (one subdomain per label; label 0 is outside).
+TetMesh mesh_labelled_image(const LabelVolume& labels, const MeshCriteria& criteria);
+
+struct MeshQuality {
+  std::size_t nodes = 0, cells = 0, triangles = 0;
+  std::size_t inverted = 0;        // volume <= 1e-12 mm^3
+  std::size_t unused_nodes = 0;
+  std::size_t duplicate_nodes = 0;  // coincident within 1e-9 mm
+  double min_dihedral_deg = 180, max_dihedral_deg = 0;
+  std::array<std::size_t, 18> dihedral_histogram{};  // 10-degree bins of each tet's smallest angle
+  double max_radius_edge = 0, mean_radius_edge = 0;
+  std::map<int, std::size_t> cells_per_label;
+  std::map<int, double> volume_per_label;   // mm^3
+  std::map<int, int> components_per_label;  // face-connected
+};
+MeshQuality mesh_quality(const TetMesh& mesh);
+double dihedral_min_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                        double* max_deg = nullptr);
+
+}  // namespace pneuma::meshing
