@@ -17,26 +17,6 @@ struct Box {
   bool empty() const { return hi[0] < lo[0]; }
 };
 
-// Separable minimum filter over a cube of half-width r voxels.
-void min_filter(const Grid& g, std::vector<float>& f, int r) {
-  std::vector<float> tmp(f.size());
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int k = 0; k < g.size[2]; ++k)
-      for (int j = 0; j < g.size[1]; ++j)
-        for (int i = 0; i < g.size[0]; ++i) {
-          int idx[3] = {i, j, k};
-          const int c = idx[axis];
-          float m = std::numeric_limits<float>::infinity();
-          for (int o = std::max(0, c - r); o <= std::min(g.size[static_cast<std::size_t>(axis)] - 1, c + r); ++o) {
-            idx[axis] = o;
-            m = std::min(m, f[g.index(idx[0], idx[1], idx[2])]);
-          }
-          tmp[g.index(i, j, k)] = m;
-        }
-    f.swap(tmp);
-  }
-}
-
 // Mean of `value` over `mask` voxels in a cube of half-width r (box sums along each axis).
 std::vector<float> local_mean(const Grid& g, const std::vector<float>& value, const std::vector<char>& mask, int r) {
   std::vector<double> sum(value.size()), cnt(value.size());
@@ -127,12 +107,16 @@ nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& bo
       for (int a = 0; a < 3; ++a) sub.size[static_cast<std::size_t>(a)] = box.hi[static_cast<std::size_t>(a)] - box.lo[static_cast<std::size_t>(a)] + 1;
       sub.spacing = g.spacing;
       sub.origin = g.point(box.lo[0], box.lo[1], box.lo[2]);
-      auto global = [&](int i, int j, int kk) { return g.index(i + box.lo[0], j + box.lo[1], kk + box.lo[2]); };
-      auto sub_mask = [&](const std::function<bool(std::uint8_t)>& pred) {
-        std::vector<char> m(sub.voxel_count());
+      // Visits every voxel of the box with its index there (v) and in the whole volume (gv).
+      auto each_voxel = [&](const std::function<void(int, int, int, std::size_t, std::size_t)>& f) {
         for (int kk = 0; kk < sub.size[2]; ++kk)
           for (int j = 0; j < sub.size[1]; ++j)
-            for (int i = 0; i < sub.size[0]; ++i) m[sub.index(i, j, kk)] = pred(labels.data[global(i, j, kk)]);
+            for (int i = 0; i < sub.size[0]; ++i)
+              f(i, j, kk, sub.index(i, j, kk), g.index(i + box.lo[0], j + box.lo[1], kk + box.lo[2]));
+      };
+      auto sub_mask = [&](const std::function<bool(std::uint8_t)>& pred) {
+        std::vector<char> m(sub.voxel_count());
+        each_voxel([&](int, int, int, std::size_t v, std::size_t gv) { m[v] = pred(labels.data[gv]); });
         return m;
       };
       const std::uint8_t ca = schema::cartilage(side, k), cb = schema::cartilage(side, k + 1);
@@ -149,14 +133,10 @@ nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& bo
       // points of the two ribs lie on opposite sides (their distance gradients oppose).
       std::vector<char> rib_voxels(sub.voxel_count(), 0);
       std::vector<float> depth(sub.voxel_count(), 0.f);
-      for (int kk = 0; kk < sub.size[2]; ++kk)
-        for (int j = 0; j < sub.size[1]; ++j)
-          for (int i = 0; i < sub.size[0]; ++i) {
-            const std::size_t v = sub.index(i, j, kk);
-            const std::size_t gv = global(i, j, kk);
-            depth[v] = d_lung.data[gv];
-            rib_voxels[v] = bone_a.data[v] == 0 || bone_b.data[v] == 0 || cart_a.data[v] == 0 || cart_b.data[v] == 0;
-          }
+      each_voxel([&](int, int, int, std::size_t v, std::size_t gv) {
+        depth[v] = d_lung.data[gv];
+        rib_voxels[v] = bone_a.data[v] == 0 || bone_b.data[v] == 0 || cart_a.data[v] == 0 || cart_b.data[v] == 0;
+      });
       const auto layer_mid = local_mean(sub, depth, rib_voxels, static_cast<int>(std::ceil(8.0 / g.spacing.minCoeff())));
       auto grad = [&](const Volume<float>& f, const Volume<float>& f2, int i, int j, int kk) {
         Eigen::Vector3d out;
@@ -172,43 +152,35 @@ nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& bo
       };
       std::vector<char> sheet(sub.voxel_count(), 0);
       std::vector<float> mid(sub.voxel_count(), 0.f);
-      for (int kk = 0; kk < sub.size[2]; ++kk)
-        for (int j = 0; j < sub.size[1]; ++j)
-          for (int i = 0; i < sub.size[0]; ++i) {
-            const std::size_t v = sub.index(i, j, kk);
-            const std::size_t gv = global(i, j, kk);
-            if (!body[gv] || !free_voxel(labels.data[gv])) continue;
-            const float da = std::min(bone_a.data[v], cart_a.data[v]), db = std::min(bone_b.data[v], cart_b.data[v]);
-            if (std::max(da, db) > p.intercostal_reach || other.data[v] <= std::max(da, db)) continue;
-            if (std::abs(depth[v] - layer_mid[v]) > 0.5 * H) continue;
-            const Eigen::Vector3d ga = grad(bone_a, cart_a, i, j, kk), gb = grad(bone_b, cart_b, i, j, kk);
-            if (ga.norm() < 1e-6 || gb.norm() < 1e-6 || ga.dot(gb) / (ga.norm() * gb.norm()) > -0.3) continue;
-            sheet[v] = 1;
-            mid[v] = layer_mid[v];
-          }
+      each_voxel([&](int i, int j, int kk, std::size_t v, std::size_t gv) {
+        if (!body[gv] || !free_voxel(labels.data[gv])) return;
+        const float da = std::min(bone_a.data[v], cart_a.data[v]), db = std::min(bone_b.data[v], cart_b.data[v]);
+        if (std::max(da, db) > p.intercostal_reach || other.data[v] <= std::max(da, db)) return;
+        if (std::abs(depth[v] - layer_mid[v]) > 0.5 * H) return;
+        const Eigen::Vector3d ga = grad(bone_a, cart_a, i, j, kk), gb = grad(bone_b, cart_b, i, j, kk);
+        if (ga.norm() < 1e-6 || gb.norm() < 1e-6 || ga.dot(gb) / (ga.norm() * gb.norm()) > -0.3) return;
+        sheet[v] = 1;
+        mid[v] = layer_mid[v];
+      });
       std::size_t n_ext = 0, n_int = 0, n_para = 0, n_membrane = 0;
-      for (int kk = 0; kk < sub.size[2]; ++kk)
-        for (int j = 0; j < sub.size[1]; ++j)
-          for (int i = 0; i < sub.size[0]; ++i) {
-            const std::size_t v = sub.index(i, j, kk);
-            if (!sheet[v]) continue;
-            const std::size_t gv = global(i, j, kk);
-            const bool inner = depth[v] < mid[v] + split;
-            const bool between_cartilages = cart_a.data[v] < bone_a.data[v] && cart_b.data[v] < bone_b.data[v];
-            const double dv = have_vertebrae ? d_vert.data[gv] : 1e9;
-            std::uint8_t l = schema::kSoftTissue;  // a membrane
-            if (inner) {
-              if (between_cartilages && k <= 6) l = schema::parasternal_intercostal(side, k);
-              else if (dv >= p.internal_dorsal_limit) l = schema::internal_intercostal(side, k);
-            } else if (!between_cartilages && dv >= p.external_dorsal_limit) {
-              l = schema::external_intercostal(side, k);
-            }
-            labels.data[gv] = l;
-            if (l == schema::kSoftTissue) ++n_membrane;
-            else if (schema::describe(l)->tissue == schema::Tissue::ExternalIntercostal) ++n_ext;
-            else if (schema::describe(l)->tissue == schema::Tissue::InternalIntercostal) ++n_int;
-            else ++n_para;
-          }
+      each_voxel([&](int, int, int, std::size_t v, std::size_t gv) {
+        if (!sheet[v]) return;
+        const bool inner = depth[v] < mid[v] + split;
+        const bool between_cartilages = cart_a.data[v] < bone_a.data[v] && cart_b.data[v] < bone_b.data[v];
+        const double dv = have_vertebrae ? d_vert.data[gv] : 1e9;
+        std::uint8_t l = schema::kSoftTissue;  // a membrane
+        if (inner) {
+          if (between_cartilages && k <= 6) l = schema::parasternal_intercostal(side, k);
+          else if (dv >= p.internal_dorsal_limit) l = schema::internal_intercostal(side, k);
+        } else if (!between_cartilages && dv >= p.external_dorsal_limit) {
+          l = schema::external_intercostal(side, k);
+        }
+        labels.data[gv] = l;
+        if (l == schema::kSoftTissue) ++n_membrane;
+        else if (schema::describe(l)->tissue == schema::Tissue::ExternalIntercostal) ++n_ext;
+        else if (schema::describe(l)->tissue == schema::Tissue::InternalIntercostal) ++n_int;
+        else ++n_para;
+      });
       report[fmt::format("{}_{}", side > 0 ? "left" : "right", k)] = {
           {"external_voxels", n_ext}, {"internal_voxels", n_int}, {"parasternal_voxels", n_para}, {"membrane_voxels", n_membrane}};
     }
