@@ -59,3 +59,8 @@ pneuma_warnings(pneuma_completion)
 add_library(pneuma_meshing STATIC meshing/cgal_image_mesher.cpp meshing/mesh_quality.cpp)
 target_link_libraries(pneuma_meshing PUBLIC pneuma_core PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
 pneuma_warnings(pneuma_meshing)
+
+# VTK adapter for mesh files.
+add_library(pneuma_vtk_io STATIC io/vtk_mesh_io.cpp)
+target_link_libraries(pneuma_vtk_io PUBLIC pneuma_core PRIVATE fmt::fmt ${VTK_LIBRARIES})
+pneuma_warnings(pneuma_vtk_io)

@@ -72,4 +72,4 @@ pneuma_test(test_labels_stage
 target_compile_definitions(test_labels_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pneuma_test(test_meshing
   SOURCES unit/meshing/mesher_test.cpp
-  LIBS pneuma_meshing)
+  LIBS pneuma_meshing pneuma_vtk_io)

@@ -9,7 +9,10 @@
 
 #include <Eigen/Geometry>
 
+#include "core/error.h"
+#include "io/vtk_mesh_io.h"
 #include "meshing/tet_mesh.h"
+#include "test_support.h"
 
 using namespace pneuma;
 using namespace pneuma::meshing;
@@ -134,4 +137,22 @@ TEST(MeshQuality, ExudationRemovesSlivers) {
   const MeshQuality q = mesh_quality(mesh_labelled_image(l, c));
   EXPECT_GE(q.min_dihedral_deg, 5.0);
   EXPECT_EQ(q.inverted, 0u);
+}
+
+TEST(MeshFiles, VtuRoundTripKeepsPointsCellsAndLabels) {
+  const LabelVolume l = sphere_in_shell(1.5, 12, 18, Eigen::Vector3d(-10, 5, 300));
+  MeshCriteria c;
+  c.cell_size = 4;
+  const TetMesh m = mesh_labelled_image(l, c);
+  test::TempDir dir;
+  io::write_mesh_vtu(m, dir / "mesh.vtu");
+  io::write_surfaces_vtp(m, dir / "surfaces.vtp");
+  const TetMesh back = io::read_mesh_vtu(dir / "mesh.vtu");
+  EXPECT_EQ(back.tets, m.tets);
+  EXPECT_EQ(back.tet_label, m.tet_label);
+  ASSERT_EQ(back.points.size(), m.points.size());
+  for (std::size_t i = 0; i < m.points.size(); ++i) EXPECT_EQ(back.points[i], m.points[i]) << "points are written as doubles";
+  EXPECT_GT(std::filesystem::file_size(dir / "surfaces.vtp"), 100u);
+  test::write_text(dir / "bad.vtu", "<VTKFile>");
+  EXPECT_THROW(io::read_mesh_vtu(dir / "bad.vtu"), InputError);
 }

@@ -1,0 +1,113 @@
+#include "io/vtk_mesh_io.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <fmt/format.h>
+
+#include "core/atomic_output.h"
+#include "core/error.h"
+
+namespace pneuma::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+vtkNew<vtkPoints> make_points(const meshing::TetMesh& m) {
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    pts->SetPoint(static_cast<vtkIdType>(i), m.points[i].x(), m.points[i].y(), m.points[i].z());
+  return pts;
+}
+
+template <typename Writer, typename Data>
+void write_xml(Data* data, const fs::path& file) {
+  AtomicOutput out(file);
+  vtkNew<Writer> w;
+  w->SetFileName(out.temp_path().c_str());
+  w->SetInputData(data);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw Error(file.string() + ": cannot write the VTK file");
+  out.commit();
+}
+
+}  // namespace
+
+void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file) {
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(make_points(m));
+  grid->Allocate(static_cast<vtkIdType>(m.tets.size()));
+  vtkNew<vtkIntArray> label;
+  label->SetName("label");
+  label->SetNumberOfValues(static_cast<vtkIdType>(m.tets.size()));
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const vtkIdType ids[4] = {m.tets[t][0], m.tets[t][1], m.tets[t][2], m.tets[t][3]};
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+    label->SetValue(static_cast<vtkIdType>(t), m.tet_label[t]);
+  }
+  grid->GetCellData()->AddArray(label);
+  write_xml<vtkXMLUnstructuredGridWriter>(grid.GetPointer(), file);
+}
+
+void write_surfaces_vtp(const meshing::TetMesh& m, const fs::path& file) {
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(make_points(m));
+  vtkNew<vtkCellArray> tris;
+  vtkNew<vtkIntArray> labels;
+  labels->SetName("labels");
+  labels->SetNumberOfComponents(2);
+  labels->SetNumberOfTuples(static_cast<vtkIdType>(m.triangles.size()));
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const vtkIdType ids[3] = {m.triangles[f][0], m.triangles[f][1], m.triangles[f][2]};
+    tris->InsertNextCell(3, ids);
+    labels->SetTypedComponent(static_cast<vtkIdType>(f), 0, m.triangle_labels[f][0]);
+    labels->SetTypedComponent(static_cast<vtkIdType>(f), 1, m.triangle_labels[f][1]);
+  }
+  poly->SetPolys(tris);
+  poly->GetCellData()->AddArray(labels);
+  write_xml<vtkXMLPolyDataWriter>(poly.GetPointer(), file);
+}
+
+meshing::TetMesh read_mesh_vtu(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
+  vtkNew<vtkXMLUnstructuredGridReader> r;
+  if (!r->CanReadFile(file.c_str())) throw InputError(file.string() + ": not a VTK unstructured-grid file");
+  r->SetFileName(file.c_str());
+  r->Update();
+  vtkUnstructuredGrid* g = r->GetOutput();
+  auto* label = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("label"));
+  if (!label) throw InputError(file.string() + ": no integer cell data 'label'");
+  meshing::TetMesh m;
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) {
+    double p[3];
+    g->GetPoint(i, p);
+    m.points.emplace_back(p[0], p[1], p[2]);
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
+    if (g->GetCellType(c) != VTK_TETRA) throw InputError(fmt::format("{}: cell {} is not a tetrahedron", file.string(), c));
+    g->GetCellPoints(c, ids);
+    m.tets.push_back({static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)), static_cast<int>(ids->GetId(2)),
+                      static_cast<int>(ids->GetId(3))});
+    m.tet_label.push_back(label->GetValue(c));
+  }
+  return m;
+}
+
+}  // namespace pneuma::io

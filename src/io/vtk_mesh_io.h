@@ -1,0 +1,17 @@
+#pragma once
+// VTK XML files for meshes (the VTK adapter for I/O: VTK types stay in the .cpp).
+//  mesh.vtu: points (mm, LPS), tetrahedra, cell data `label`;
+//  surfaces.vtp: boundary and interface triangles, cell data `labels` (2 components: the
+//  label on the side the normal leaves, the label on the other side; 0 = outside).
+#include <filesystem>
+
+#include "meshing/tet_mesh.h"
+
+namespace pneuma::io {
+
+void write_mesh_vtu(const meshing::TetMesh& mesh, const std::filesystem::path& file);
+void write_surfaces_vtp(const meshing::TetMesh& mesh, const std::filesystem::path& file);
+// Reads mesh.vtu back (tetrahedra and `label` only); throws InputError naming the file.
+meshing::TetMesh read_mesh_vtu(const std::filesystem::path& file);
+
+}  // namespace pneuma::io
