@@ -14,5 +14,6 @@ const StageSpec* find_stage(const std::string& name);
 const StageSpec& selftest_stage_spec();
 const StageSpec& phantom_stage_spec();
 const StageSpec& labels_stage_spec();
+const StageSpec& mesh_stage_spec();
 
 }  // namespace pneuma

@@ -73,3 +73,8 @@ target_compile_definitions(test_labels_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJEC
 pneuma_test(test_meshing
   SOURCES unit/meshing/mesher_test.cpp
   LIBS pneuma_meshing pneuma_vtk_io)
+pneuma_test(test_mesh_stage
+  SOURCES pipeline/mesh_stage_test.cpp
+  LIBS pneuma_imaging pneuma_completion pneuma_stage_catalog
+  LABELS pipeline
+  DEPENDS pneuma-mesh)

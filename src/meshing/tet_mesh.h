@@ -29,9 +29,11 @@ struct MeshCriteria {
   double cell_size = 8;               // mm, default for every label
   std::map<int, double> cell_size_per_label;  // finer for thin layers and ribs
   double size_scale = 1;              // multiplies every size
-  // Sliver perturbation and exudation are off by default: CGAL's exuder orders cells of equal
-  // priority by their addresses, so its result changes from run to run (seen: a second call in
-  // the same process gives another mesh). Refinement alone is reproducible with a fixed seed.
+  // Sliver optimisation and reproducibility (CGAL 5.5, measured here): refinement with a fixed
+  // seed gives byte-identical meshes run to run; exudation and perturbation do not — a second
+  // call in one process differs, and so do separate processes, even with address randomisation
+  // off (setarch -R), which points at their time limits rather than at addresses. Both stay
+  // off by default until a reproducible sliver removal replaces them.
   bool perturb = false;
   bool exude = false;
   unsigned seed = 1;
