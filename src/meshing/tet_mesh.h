@@ -30,9 +30,9 @@ struct MeshCriteria {
   std::map<int, double> cell_size_per_label;  // finer for thin layers and ribs
   double size_scale = 1;              // multiplies every size
   // Sliver optimisation and reproducibility (CGAL 5.5, measured here): refinement with a fixed
-  // seed gives byte-identical meshes run to run; exudation and perturbation do not — a second
-  // call in one process differs, and so do separate processes, even with address randomisation
-  // off (setarch -R), which points at their time limits rather than at addresses. Both stay
+  // seed gives byte-identical meshes run to run; exudation does not — its queue breaks ties by
+  // cell address, so the result follows the heap layout (identical only with address
+  // randomisation off and identical command lines); perturbation varied even then. Both stay
   // off by default until a reproducible sliver removal replaces them.
   bool perturb = false;
   bool exude = false;
