@@ -60,7 +60,7 @@ class StateCache {
 // What the user sees: a redrawn status line on a terminal, plain lines otherwise.
 class Reporter {
  public:
-  Reporter(std::size_t total, const fs::path& base) : total_(total), base_(base), tty_(stderr_is_terminal()) {}
+  explicit Reporter(std::size_t total) : total_(total), tty_(stderr_is_terminal()) {}
   void line(const std::string& text) {
     clear_status();
     std::fprintf(stderr, "%s\n", text.c_str());
@@ -97,7 +97,6 @@ class Reporter {
     last_ = Clock::now();
   }
   std::size_t total_;
-  fs::path base_;
   bool tty_;
   bool shown_ = false;
   bool finished_all_ = false;
@@ -235,7 +234,7 @@ std::vector<JobStatus> job_statuses(const JobGraph& g, const std::vector<std::si
 
 RunSummary run_jobs(const JobGraph& g, const std::vector<std::size_t>& selected, const RunOptions& opt) {
   RunSummary summary;
-  Reporter report(selected.size(), g.base_dir);
+  Reporter report(selected.size());
   if (opt.dry_run) {
     for (const auto& s : job_statuses(g, selected, opt.force)) {
       if (s.stale) {

@@ -116,7 +116,6 @@ JobGraph build_job_graph(const Pipeline& p) {
 
   std::vector<Job> jobs;
   std::vector<PendingRef> refs;
-  std::vector<const YAML::Node*> output_nodes;  // parallel to (job, output) for messages
   std::map<fs::path, std::pair<std::size_t, YAML::Node>> producer;
   std::vector<Variant> job_variant;
 

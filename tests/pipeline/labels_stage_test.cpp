@@ -10,14 +10,12 @@
 
 namespace fs = std::filesystem;
 using pneuma::test::ProcessResult;
-using pneuma::test::run_process;
 using pneuma::test::TempDir;
 
 namespace {
 
 ProcessResult labels(const TempDir& dir, std::vector<std::string> args) {
-  args.insert(args.begin(), (pneuma::test::bin_dir() / "pneuma-labels").string());
-  return run_process(args, dir.path());
+  return pneuma::test::run_bin("pneuma-labels", std::move(args), dir.path());
 }
 
 fs::path sample(const std::string& name) { return fs::path(PNEUMA_SOURCE_DIR) / "sample_data" / "phantom" / name; }

@@ -15,14 +15,12 @@
 
 namespace fs = std::filesystem;
 using pneuma::test::ProcessResult;
-using pneuma::test::run_process;
 using pneuma::test::TempDir;
 
 namespace {
 
 ProcessResult mesh(const TempDir& dir, std::vector<std::string> args) {
-  args.insert(args.begin(), (pneuma::test::bin_dir() / "pneuma-mesh").string());
-  return run_process(args, dir.path());
+  return pneuma::test::run_bin("pneuma-mesh", std::move(args), dir.path());
 }
 
 // A right lung (r 20 mm) in soft tissue (r 30 mm), 1.5 mm voxels, with its labels.json.

@@ -10,14 +10,12 @@
 
 namespace fs = std::filesystem;
 using pneuma::test::ProcessResult;
-using pneuma::test::run_process;
 using pneuma::test::TempDir;
 
 namespace {
 
 ProcessResult phantom(const TempDir& dir, std::vector<std::string> args) {
-  args.insert(args.begin(), (pneuma::test::bin_dir() / "pneuma-phantom").string());
-  return run_process(args, dir.path());
+  return pneuma::test::run_bin("pneuma-phantom", std::move(args), dir.path());
 }
 
 std::map<std::string, std::string> tree_hashes(const fs::path& root) {

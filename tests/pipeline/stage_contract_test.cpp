@@ -10,14 +10,12 @@
 namespace fs = std::filesystem;
 using pneuma::test::ProcessResult;
 using pneuma::test::read_text;
-using pneuma::test::run_process;
 using pneuma::test::TempDir;
 using pneuma::test::write_text;
 
 namespace {
 ProcessResult selftest(const TempDir& dir, std::vector<std::string> args) {
-  args.insert(args.begin(), (pneuma::test::bin_dir() / "pneuma-selftest").string());
-  return run_process(args, dir.path());
+  return pneuma::test::run_bin("pneuma-selftest", std::move(args), dir.path());
 }
 }  // namespace
 

@@ -28,6 +28,11 @@ TempDir::~TempDir() {
 
 fs::path bin_dir() { return PNEUMA_TEST_BIN_DIR; }
 
+ProcessResult run_bin(const std::string& executable, std::vector<std::string> args, const fs::path& cwd) {
+  args.insert(args.begin(), (bin_dir() / executable).string());
+  return run_process(args, cwd);
+}
+
 void write_text(const fs::path& file, const std::string& text) {
   if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
   std::ofstream out(file, std::ios::binary | std::ios::trunc);

@@ -29,6 +29,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::files
                           const std::vector<std::string>& extra_env = {});
 
 std::filesystem::path bin_dir();  // where pneuma and the stages are built
+// Runs bin_dir()/<executable> with the arguments in `cwd`.
+ProcessResult run_bin(const std::string& executable, std::vector<std::string> args, const std::filesystem::path& cwd);
 void write_text(const std::filesystem::path& file, const std::string& text);
 std::string read_text(const std::filesystem::path& file);
 

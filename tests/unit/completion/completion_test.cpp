@@ -118,7 +118,9 @@ TEST(Completion, PleuraIsTheLungsOuterShell) {
   EXPECT_GT(c[schema::kPleuraLeft], 0u);
   const auto checks = check_tissue_labels(l);
   for (const auto& ch : checks)
-    if (ch["check"] == "pleural layer covers the lungs") EXPECT_TRUE(ch["passed"].get<bool>()) << ch["detail"];
+    if (ch["check"] == "pleural layer covers the lungs") {
+      EXPECT_TRUE(ch["passed"].get<bool>()) << ch["detail"];
+    }
 }
 
 TEST(Completion, CartilageGoesToTheRibItTouches) {
@@ -168,7 +170,9 @@ TEST(Completion, DiaphragmSheetSeparatesLungFromAbdomen) {
   EXPECT_GT(c[schema::kDiaphragmCostal] + c[schema::kCentralTendon], 0u);
   EXPECT_GT(c[schema::kAbdomen], 0u);
   for (const auto& ch : check_tissue_labels(l))
-    if (ch["check"] == "diaphragm closed") EXPECT_TRUE(ch["passed"].get<bool>()) << ch["detail"];
+    if (ch["check"] == "diaphragm closed") {
+      EXPECT_TRUE(ch["passed"].get<bool>()) << ch["detail"];
+    }
 }
 
 TEST(Completion, IntercostalSheetBridgesTwoRibsInTwoLayers) {
@@ -203,6 +207,13 @@ TEST(Completion, IntercostalSheetBridgesTwoRibsInTwoLayers) {
 
 namespace {
 
+template <typename To, typename From>
+Volume<To> converted(const Volume<From>& in) {
+  Volume<To> out(in.grid);
+  for (std::size_t v = 0; v < in.data.size(); ++v) out.data[v] = static_cast<To>(in.data[v]);
+  return out;
+}
+
 struct PhantomSeg {
   phantom::PhantomParams params;
   phantom::ThoraxModel model{params};
@@ -210,12 +221,8 @@ struct PhantomSeg {
   Volume<float> ct;
   PhantomSeg() {
     const Grid g = phantom::phantom_grid(model, params.spacing);
-    const LabelVolume l = phantom::render_labels(model, g, nullptr);
-    seg = Volume<std::int32_t>(g);
-    for (std::size_t v = 0; v < l.data.size(); ++v) seg.data[v] = l.data[v];
-    const auto ct16 = phantom::render_ct(model, g, nullptr, 0);
-    ct = Volume<float>(g);
-    for (std::size_t v = 0; v < ct.data.size(); ++v) ct.data[v] = ct16.data[v];
+    seg = converted<std::int32_t>(phantom::render_labels(model, g, nullptr));
+    ct = converted<float>(phantom::render_ct(model, g, nullptr, 0));
   }
 };
 const PhantomSeg& phantom_seg() {
@@ -283,12 +290,8 @@ TEST(LabelsPipeline, SameTissueVolumesWhateverTheInputOrientationGridOrMap) {
   for (int a = 0; a < 3; ++a)
     aniso.size[static_cast<std::size_t>(a)] =
         static_cast<int>((s.seg.grid.size[static_cast<std::size_t>(a)] - 1) * s.seg.grid.spacing[a] / aniso.spacing[a]) + 1;
-  const LabelVolume al = phantom::render_labels(s.model, aniso, nullptr);
-  Volume<std::int32_t> aseg(aniso);
-  for (std::size_t v = 0; v < al.data.size(); ++v) aseg.data[v] = al.data[v];
-  const auto act16 = phantom::render_ct(s.model, aniso, nullptr, 0);
-  Volume<float> act(aniso);
-  for (std::size_t v = 0; v < act.data.size(); ++v) act.data[v] = act16.data[v];
+  const auto aseg = converted<std::int32_t>(phantom::render_labels(s.model, aniso, nullptr));
+  const auto act = converted<float>(phantom::render_ct(s.model, aniso, nullptr, 0));
   const auto anisotropic = tissue_volumes(build_tissue_labels(aseg, &act, totalsegmentator_map(), fast_options()).tissue);
   // (c) stored in RAS: the importer must flip it back exactly
   imaging::detail::RawGrid ras;
@@ -359,7 +362,9 @@ TEST(LabelsPipeline, RealTotalSegmentatorLowerThorax) {
   std::vector<std::string> missing = r.missing;
   for (const char* m : {"heart", "sternum", "rib_left_1"}) EXPECT_NE(std::find(missing.begin(), missing.end(), m), missing.end()) << m;
   for (const auto& ch : r.report["checks"])
-    if (ch["check"] == "diaphragm closed" || ch["check"] == "pleural layer covers the lungs") EXPECT_TRUE(ch["passed"].get<bool>()) << ch["detail"];
+    if (ch["check"] == "diaphragm closed" || ch["check"] == "pleural layer covers the lungs") {
+      EXPECT_TRUE(ch["passed"].get<bool>()) << ch["detail"];
+    }
 }
 
 TEST(LabelsPipeline, EmptyAndUnknownInputsAreRefused) {
