@@ -37,4 +37,19 @@ steps:
     params:
       spacing: 1.5
 
-default: [labels, phantom]
+  # The conforming tetrahedral mesh (CGAL) of every tissue, checked by the quality gates.
+  # size_scale 1 is about the thesis's scale (~500k tetrahedra); larger values coarsen it.
+  mesh:
+    stage: mesh
+    inputs:
+      tissue: "${labels.tissue}"
+      labels: "${labels.labels}"
+    outputs:
+      mesh: mesh/mesh.vtu
+      surfaces: mesh/surfaces.vtp
+      report: mesh/mesh_report.json
+      pictures: mesh/pictures
+    params:
+      size_scale: 1
+
+default: [labels, mesh, phantom]

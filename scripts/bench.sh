@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
-# usage: scripts/bench.sh [NAME...]   names: driver_noop labels (default: all)
+# usage: scripts/bench.sh [NAME...]   names: driver_noop labels mesh (default: all)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNEUMA_BUILD_DIR:-$root/build}"
@@ -10,7 +10,7 @@ results="$build/bench-results"
 data="$build/bench-data"
 mkdir -p "$results" "$data"
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(driver_noop labels)
+[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh)
 for n in "${names[@]}"; do
   case "$n" in
     driver_noop)
@@ -28,6 +28,30 @@ for n in "${names[@]}"; do
         "$bin/pneuma-labels" --segmentation "$data/phantom_1mm/segmentation.nii.gz" \
         --ct "$data/phantom_1mm/ct.nii.gz" --tissue "$data/tissue_1mm.nii.gz" --labels "$data/labels_1mm.json" \
         --set spacing=1 -q ;;
+    mesh)
+      # the sample phantom's tissue labels (1.5 mm) meshed at size_scale 1, about the thesis's
+      # scale; then bare make_mesh_3 on the same domains and criteria, with no optimisation and
+      # with CGAL's own (perturb + exude): the stage's overhead is the ratio of the medians
+      if [ ! -f "$data/tissue.nii.gz" ]; then
+        "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+          --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+      fi
+      in=(--tissue "$data/tissue.nii.gz" --labels "$data/labels.json")
+      "$bin/bench_run_timed" --name mesh_sample --repeats 3 --goal 60 --json "$results/mesh_sample.json" -- \
+        "$bin/pneuma-mesh" "${in[@]}" --mesh "$data/mesh.vtu" --surfaces "$data/surfaces.vtp" -q
+      "$bin/bench_run_timed" --name bare_make_mesh_3 --repeats 3 --json "$results/mesh_bare.json" -- \
+        "$bin/bench_bare_make_mesh3" "${in[@]}"
+      "$bin/bench_run_timed" --name bare_make_mesh_3_perturb_exude --repeats 3 --json "$results/mesh_bare_optimised.json" -- \
+        "$bin/bench_bare_make_mesh3" "${in[@]}" --set exude=true --set perturb=true
+      /usr/bin/python3 - "$results" <<'PY'
+import json, sys
+r = sys.argv[1]
+stage = json.load(open(f"{r}/mesh_sample.json"))["median_s"]
+for name in ("mesh_bare", "mesh_bare_optimised"):
+    bare = json.load(open(f"{r}/{name}.json"))["median_s"]
+    print(f"pneuma-mesh / {name}: {stage:.2f} s / {bare:.2f} s = {stage / bare:.2f}")
+PY
+      ;;
     *) echo "unknown benchmark $n" >&2; exit 2 ;;
   esac
 done

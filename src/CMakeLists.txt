@@ -33,14 +33,15 @@ target_link_libraries(pneuma_render PUBLIC pneuma_core PRIVATE pneuma_imaging)
 pneuma_warnings(pneuma_render)
 
 # ... and the VTK adapter for 3D pictures (VTK types stay in src/render/*_render.cpp).
-add_library(pneuma_render_vtk STATIC render/surface_render.cpp render/offscreen_display.cpp)
+add_library(pneuma_render_vtk STATIC render/surface_render.cpp render/mesh_render.cpp render/vtk_snapshot.cpp
+            render/offscreen_display.cpp)
 target_link_libraries(pneuma_render_vtk PUBLIC pneuma_render PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS pneuma_render_vtk MODULES ${VTK_LIBRARIES})
 pneuma_warnings(pneuma_render_vtk)
 
 # Anatomy: TotalSegmentator ids, the phantom.
 add_library(pneuma_anatomy STATIC
-  anatomy/totalsegmentator_ids.cpp
+  anatomy/totalsegmentator_ids.cpp anatomy/label_schema.cpp anatomy/label_colours.cpp
   anatomy/phantom/swept_tube.cpp anatomy/phantom/thorax_model.cpp anatomy/phantom/breathing_motion.cpp
   anatomy/phantom/phantom_render.cpp anatomy/phantom/ground_truth.cpp anatomy/phantom/phantom_checks.cpp)
 target_link_libraries(pneuma_anatomy PUBLIC pneuma_core nlohmann_json::nlohmann_json)
@@ -48,7 +49,6 @@ pneuma_warnings(pneuma_anatomy)
 
 # Completing a segmentation into Pneuma's label schema (the labels stage's work).
 add_library(pneuma_completion STATIC
-  anatomy/label_schema.cpp
   anatomy/completion/label_import.cpp anatomy/completion/volume_ops.cpp anatomy/completion/rib_numbering.cpp
   anatomy/completion/cartilage.cpp anatomy/completion/body_and_pleura.cpp anatomy/completion/diaphragm.cpp
   anatomy/completion/intercostal.cpp anatomy/completion/labels_pipeline.cpp)
@@ -56,11 +56,17 @@ target_link_libraries(pneuma_completion PUBLIC pneuma_io pneuma_anatomy PRIVATE 
 pneuma_warnings(pneuma_completion)
 
 # CGAL adapter (one translation unit: Mesh_3 costs ~1 min and ~4 GB to compile at -O3).
-add_library(pneuma_meshing STATIC meshing/cgal_image_mesher.cpp meshing/mesh_quality.cpp)
+add_library(pneuma_meshing STATIC meshing/cgal_image_mesher.cpp meshing/mesh_quality.cpp meshing/mesh_topology.cpp
+            meshing/sliver_removal.cpp meshing/sliver_flips.cpp meshing/volume_correction.cpp)
 target_link_libraries(pneuma_meshing PUBLIC pneuma_core PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
 pneuma_warnings(pneuma_meshing)
 
 # VTK adapter for mesh files.
+# Thorax-specific meshing domains (thin layers merged for CGAL, then restored).
+add_library(pneuma_tissue_mesh STATIC meshing/tissue_domains.cpp)
+target_link_libraries(pneuma_tissue_mesh PUBLIC pneuma_meshing pneuma_anatomy)
+pneuma_warnings(pneuma_tissue_mesh)
+
 add_library(pneuma_vtk_io STATIC io/vtk_mesh_io.cpp)
 target_link_libraries(pneuma_vtk_io PUBLIC pneuma_core PRIVATE fmt::fmt ${VTK_LIBRARIES})
 pneuma_warnings(pneuma_vtk_io)

@@ -71,10 +71,11 @@ pneuma_test(test_labels_stage
   DEPENDS pneuma-labels)
 target_compile_definitions(test_labels_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pneuma_test(test_meshing
-  SOURCES unit/meshing/mesher_test.cpp
-  LIBS pneuma_meshing pneuma_vtk_io)
+  SOURCES unit/meshing/mesher_test.cpp unit/meshing/mesh_repair_test.cpp
+  LIBS pneuma_tissue_mesh pneuma_vtk_io)
 pneuma_test(test_mesh_stage
-  SOURCES pipeline/mesh_stage_test.cpp
+  SOURCES pipeline/mesh_stage_test.cpp pipeline/mesh_phantom_test.cpp
   LIBS pneuma_imaging pneuma_completion pneuma_stage_catalog
   LABELS pipeline
-  DEPENDS pneuma-mesh)
+  DEPENDS pneuma-mesh pneuma-labels)
+target_compile_definitions(test_mesh_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

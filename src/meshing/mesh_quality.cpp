@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "meshing/mesh_topology.h"
 #include "meshing/tet_mesh.h"
 
 namespace pneuma::meshing {
@@ -83,26 +84,11 @@ MeshQuality mesh_quality(const TetMesh& m) {
   });
   for (std::size_t i = 1; i < order.size(); ++i)
     if ((m.points[order[i]] - m.points[order[i - 1]]).norm() < 1e-9) ++q.duplicate_nodes;
-  // face-connected components per label (union-find over shared faces)
-  std::vector<int> parent(m.tets.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    return x;
-  };
-  std::map<std::array<int, 3>, int> face_owner;
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int f = 0; f < 4; ++f) {
-      std::array<int, 3> key{m.tets[t][static_cast<std::size_t>((f + 1) % 4)], m.tets[t][static_cast<std::size_t>((f + 2) % 4)],
-                             m.tets[t][static_cast<std::size_t>((f + 3) % 4)]};
-      std::sort(key.begin(), key.end());
-      const auto [it, fresh] = face_owner.emplace(key, static_cast<int>(t));
-      if (!fresh && m.tet_label[static_cast<std::size_t>(it->second)] == m.tet_label[t])
-        parent[static_cast<std::size_t>(find(static_cast<int>(t)))] = find(it->second);
-    }
-  std::map<int, std::set<int>> roots;
-  for (std::size_t t = 0; t < m.tets.size(); ++t) roots[m.tet_label[t]].insert(find(static_cast<int>(t)));
-  for (const auto& [label, r] : roots) q.components_per_label[label] = static_cast<int>(r.size());
+  int count = 0;
+  const std::vector<int> comp = label_components(m, face_neighbours(m), &count);
+  std::vector<int> label_of_component(static_cast<std::size_t>(count), 0);
+  for (std::size_t t = 0; t < m.tets.size(); ++t) label_of_component[static_cast<std::size_t>(comp[t])] = m.tet_label[t];
+  for (int label : label_of_component) ++q.components_per_label[label];
   return q;
 }
 

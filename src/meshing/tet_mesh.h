@@ -29,11 +29,19 @@ struct MeshCriteria {
   double cell_size = 8;               // mm, default for every label
   std::map<int, double> cell_size_per_label;  // finer for thin layers and ribs
   double size_scale = 1;              // multiplies every size
+  // Labels whose elements are small at their boundary and grow inwards: size at depth d (mm)
+  // = min(label size, at_boundary + growth * d). The lungs use it so their outer layer of
+  // elements (the pleural layer, tissue_domains.h) is thin while the inside stays coarse.
+  struct Graded {
+    double at_boundary = 3;  // mm (times size_scale)
+    double growth = 0.5;     // mm of size per mm of depth
+  };
+  std::map<int, Graded> graded_per_label;
   // Sliver optimisation and reproducibility (CGAL 5.5, measured here): refinement with a fixed
   // seed gives byte-identical meshes run to run; exudation does not — its queue breaks ties by
   // cell address, so the result follows the heap layout (identical only with address
   // randomisation off and identical command lines); perturbation varied even then. Both stay
-  // off by default until a reproducible sliver removal replaces them.
+  // off by default; the mesh stage removes slivers deterministically instead (sliver_removal.h).
   bool perturb = false;
   bool exude = false;
   unsigned seed = 1;
@@ -41,6 +49,10 @@ struct MeshCriteria {
 
 // CGAL Mesh_3 on the labelled image (one subdomain per label; label 0 is outside).
 TetMesh mesh_labelled_image(const LabelVolume& labels, const MeshCriteria& criteria);
+
+// The same domain, criteria and make_mesh_3 call with nothing around it: the number of cells.
+// The benchmark's baseline for the stage's own overhead.
+std::size_t bare_make_mesh_3(const LabelVolume& labels, const MeshCriteria& criteria);
 
 struct MeshQuality {
   std::size_t nodes = 0, cells = 0, triangles = 0;

@@ -1,13 +1,11 @@
 #include "render/surface_render.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkDiscreteFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
@@ -15,15 +13,14 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkWindowedSincPolyDataFilter.h>
 
 #include <algorithm>
 #include <cstring>
 
-#include "core/atomic_output.h"
 #include "core/error.h"
 #include "render/offscreen_display.h"
+#include "render/vtk_snapshot.h"
 
 namespace pneuma::render {
 
@@ -42,13 +39,7 @@ void render_label_surfaces(const LabelVolume& labels, const std::vector<SurfaceG
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   vtkNew<vtkLookupTable> lut;
-  lut->SetNumberOfTableValues(256);
-  lut->SetTableRange(0, 255);
-  for (int l = 0; l < 256; ++l) {
-    const Colour c = palette(l);
-    lut->SetTableValue(l, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
-  }
-  lut->Build();
+  fill_label_table(lut, palette);
   for (const auto& group : groups) {
     vtkNew<vtkDiscreteFlyingEdges3D> contour;
     contour->SetInputData(image);
@@ -85,25 +76,7 @@ void render_label_surfaces(const LabelVolume& labels, const std::vector<SurfaceG
   window->SetSize(width, height);
   const Eigen::Vector3d centre = g.origin + 0.5 * Eigen::Vector3d((g.size[0] - 1) * g.spacing.x(), (g.size[1] - 1) * g.spacing.y(),
                                                                    (g.size[2] - 1) * g.spacing.z());
-  for (const auto& [cam, file] : views) {
-    vtkCamera* c = renderer->GetActiveCamera();
-    c->SetFocalPoint(centre.x(), centre.y(), centre.z());
-    c->SetPosition(centre.x() + 1000 * cam.direction[0], centre.y() + 1000 * cam.direction[1], centre.z() + 1000 * cam.direction[2]);
-    c->SetViewUp(cam.up[0], cam.up[1], cam.up[2]);
-    renderer->ResetCamera();
-    c->Zoom(1.15);
-    window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    AtomicOutput out(file);
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(out.temp_path().c_str());
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->Write();
-    out.commit();
-  }
+  snapshot_views(renderer, window, centre, views);
 }
 
 }  // namespace pneuma::render

@@ -12,6 +12,7 @@
 #include "imaging/image_io.h"
 #include "imaging/reorient.h"
 #include "io/stage_cli.h"
+#include "anatomy/label_colours.h"
 #include "render/label_slices.h"
 
 namespace fs = std::filesystem;
@@ -19,30 +20,6 @@ using namespace pneuma;
 using namespace pneuma::completion;
 
 namespace {
-
-render::Colour schema_colour(int id) {
-  const auto d = schema::describe(static_cast<std::uint8_t>(id));
-  if (!d) return {255, 0, 255};
-  using T = schema::Tissue;
-  switch (d->tissue) {
-    case T::Rib: return d->index % 2 ? render::Colour{250, 240, 200} : render::Colour{235, 205, 150};
-    case T::Vertebra: return d->index % 2 ? render::Colour{210, 180, 140} : render::Colour{190, 150, 110};
-    case T::CostalCartilage: return {120, 250, 250};
-    case T::Sternum: return {250, 250, 80};
-    case T::Lung: return d->side > 0 ? render::Colour{90, 140, 230} : render::Colour{120, 180, 250};
-    case T::Pleura: return {250, 140, 250};
-    case T::Heart: return {220, 40, 40};
-    case T::Abdomen: return {170, 100, 60};
-    case T::DiaphragmCostal: return {40, 200, 60};
-    case T::DiaphragmCrural: return {20, 140, 40};
-    case T::CentralTendon: return {240, 240, 240};
-    case T::ExternalIntercostal: return d->index % 2 ? render::Colour{240, 120, 30} : render::Colour{200, 90, 20};
-    case T::InternalIntercostal: return d->index % 2 ? render::Colour{150, 60, 200} : render::Colour{110, 40, 160};
-    case T::ParasternalIntercostal: return {250, 60, 140};
-    case T::SoftTissue: return {120, 110, 100};
-    default: return {0, 0, 0};
-  }
-}
 
 CompletionParams to_params(const nlohmann::json& j) {
   CompletionParams p;
@@ -130,11 +107,11 @@ void run(StageContext& ctx) {
     const Volume<std::int16_t>* under = r.ct ? &ct16 : nullptr;
     const Grid& g = r.tissue.grid;
     const Eigen::Vector3d mid = g.origin + 0.5 * Eigen::Vector3d((g.size[0] - 1) * g.spacing.x(), (g.size[1] - 1) * g.spacing.y(), (g.size[2] - 1) * g.spacing.z());
-    render::write_slice_png(r.tissue, under, render::Plane::Axial, mid.z(), schema_colour, dir / "axial.png");
-    render::write_slice_png(r.tissue, under, render::Plane::Coronal, mid.y(), schema_colour, dir / "coronal.png");
-    render::write_slice_png(r.tissue, under, render::Plane::Sagittal, mid.x() - 0.2 * (g.size[0] - 1) * g.spacing.x(), schema_colour,
+    render::write_slice_png(r.tissue, under, render::Plane::Axial, mid.z(), schema::tissue_colour, dir / "axial.png");
+    render::write_slice_png(r.tissue, under, render::Plane::Coronal, mid.y(), schema::tissue_colour, dir / "coronal.png");
+    render::write_slice_png(r.tissue, under, render::Plane::Sagittal, mid.x() - 0.2 * (g.size[0] - 1) * g.spacing.x(), schema::tissue_colour,
                             dir / "sagittal_right.png");
-    render::write_slice_png(r.tissue, nullptr, render::Plane::Coronal, mid.y() + 0.15 * (g.size[1] - 1) * g.spacing.y(), schema_colour,
+    render::write_slice_png(r.tissue, nullptr, render::Plane::Coronal, mid.y() + 0.15 * (g.size[1] - 1) * g.spacing.y(), schema::tissue_colour,
                             dir / "coronal_dorsal_labels.png");
     // the right chest wall seen from the side: ribs in section, intercostal layers between them
     double wall_x = mid.x();
@@ -150,7 +127,7 @@ void run(StageContext& ctx) {
         }
       }
     }
-    render::write_slice_png(r.tissue, nullptr, render::Plane::Sagittal, wall_x, schema_colour, dir / "sagittal_right_chest_wall_labels.png");
+    render::write_slice_png(r.tissue, nullptr, render::Plane::Sagittal, wall_x, schema::tissue_colour, dir / "sagittal_right_chest_wall_labels.png");
   }
 }
 

@@ -54,9 +54,7 @@ TEST(MeshStage, MeshesReportsAndRepeatsItselfByteForByte) {
   write_case(dir);
   for (const char* run : {"a", "b"}) {
     std::vector<std::string> args = kArgs;
-    // The reproducible path (no exudation or perturbation, see tet_mesh.h) leaves slivers, so
-    // the angle gate is off here; the next test shows the gate refusing them.
-    args.insert(args.end(), {"--set", "min_dihedral_deg=0"});
+    if (std::string(run) == "b") args.insert(args.end(), {"--set", "seed=1"});  // another command line, same parameters
     for (const std::string& out : {std::string("--mesh"), std::string(run) + "/mesh.vtu", std::string("--surfaces"),
                                    std::string(run) + "/surfaces.vtp", std::string("--report"), std::string(run) + "/report.json"})
       args.push_back(out);
@@ -69,21 +67,35 @@ TEST(MeshStage, MeshesReportsAndRepeatsItselfByteForByte) {
   const auto rep = nlohmann::json::parse(pneuma::test::read_text(dir / "a/report.json"));
   const double lung = rep["labels"]["lung_right"]["volume_mm3"].get<double>();
   EXPECT_NEAR(lung, 4.0 / 3 * 3.14159265358979 * 8000, 0.02 * 4.0 / 3 * 3.14159265358979 * 8000);
-  EXPECT_GT(rep["dihedral_deg"]["min"].get<double>(), 0.0);
+  // the default path removes slivers deterministically (sliver_removal.h)
+  EXPECT_GE(rep["dihedral_deg"]["min"].get<double>(), 5.0);
+  EXPECT_LT(rep["sliver_removal"]["min_dihedral_before_deg"].get<double>(), rep["dihedral_deg"]["min"].get<double>());
   EXPECT_EQ(rep["labels"]["lung_right"]["components"], 1);
   EXPECT_TRUE(rep["gates_failed"].empty());
+  for (const auto& g : rep["gates"]) EXPECT_TRUE(g["passed"].get<bool>()) << g["gate"] << ": " << g["detail"];
+  for (const char* k : {"cgal", "sliver_removal", "volume_correction"}) EXPECT_GE(rep["time_s"][k].get<double>(), 0.0) << k;
+  EXPECT_GT(rep["peak_memory_mib"].get<double>(), 1.0);
 }
 
 TEST(MeshStage, QualityGateRefusesSliversAndWritesNothing) {
   TempDir dir;
   write_case(dir);
   std::vector<std::string> args = kArgs;
-  args.insert(args.end(), {"--set", "min_dihedral_deg=5", "--mesh", "m.vtu", "--surfaces", "s.vtp", "--report", "r.json"});
-  const ProcessResult r = mesh(dir, args);
+  // without sliver removal the CGAL refinement's slivers stay, and the 5 degree gate refuses them
+  args.insert(args.end(), {"--set", "sliver_target_deg=0", "--mesh", "m.vtu", "--surfaces", "s.vtp", "--report", "r.json"});
+  ProcessResult r = mesh(dir, args);
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("mesh quality gates not met: smallest dihedral angle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mesh quality gates not met (nothing written)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("smallest dihedral angle >= 5 deg"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "m.vtu"));
   EXPECT_FALSE(fs::exists(dir / "r.json"));
+  // enforce_gates=false writes the mesh and lists what failed
+  args.insert(args.end(), {"--set", "enforce_gates=false"});
+  r = mesh(dir, args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rep = nlohmann::json::parse(pneuma::test::read_text(dir / "r.json"));
+  ASSERT_EQ(rep["gates_failed"].size(), 1u);
+  EXPECT_NE(rep["gates_failed"][0].get<std::string>().find("smallest dihedral"), std::string::npos);
 }
 
 TEST(MeshStage, BadInputIsRefusedClearly) {

@@ -12,10 +12,12 @@
 #include "core/error.h"
 #include "io/vtk_mesh_io.h"
 #include "meshing/tet_mesh.h"
+#include "sphere_in_shell.h"
 #include "test_support.h"
 
 using namespace pneuma;
 using namespace pneuma::meshing;
+using pneuma::test::sphere_in_shell;
 
 namespace {
 
@@ -27,22 +29,6 @@ double tet_volume(const TetMesh& m, const std::array<int, 4>& t) {
   return (b - a).cross(c - a).dot(d - a) / 6;
 }
 
-LabelVolume sphere_in_shell(double h, double r_in, double r_out, const Eigen::Vector3d& origin) {
-  Grid g;
-  const int n = static_cast<int>(std::ceil(2 * (r_out + 3 * h) / h));
-  g.size = {n, n, n};
-  g.spacing = Eigen::Vector3d::Constant(h);
-  g.origin = origin;
-  LabelVolume l(g, 0);
-  const Eigen::Vector3d c = origin + Eigen::Vector3d::Constant(0.5 * (n - 1) * h);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const double r = (g.point(i, j, k) - c).norm();
-        l.at(i, j, k) = r <= r_in ? 2 : (r <= r_out ? 1 : 0);
-      }
-  return l;
-}
 
 }  // namespace
 
