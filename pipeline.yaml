@@ -52,4 +52,16 @@ steps:
     params:
       size_scale: 1
 
-default: [labels, mesh, phantom]
+  # Muscle fibres, fragments, activation maps (config/activation_thesis.yaml) and landmarks.
+  fibres:
+    stage: fibres
+    inputs:
+      mesh: "${mesh.mesh}"
+      tissue: "${labels.tissue}"
+      activation: config/activation_thesis.yaml
+    outputs:
+      model: fibres/model.vtu
+      landmarks: fibres/landmarks.json
+      pictures: fibres/pictures
+
+default: [labels, mesh, fibres, phantom]

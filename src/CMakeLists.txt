@@ -62,6 +62,24 @@ target_link_libraries(pneuma_meshing PUBLIC pneuma_core PRIVATE CGAL::CGAL CGAL:
 pneuma_warnings(pneuma_meshing)
 
 # VTK adapter for mesh files.
+# Mechanics: elements (P1 tetrahedron, harmonic fields); materials and solvers arrive with the solve stage.
+add_library(pneuma_mechanics STATIC mechanics/elements/p1_tetrahedron.cpp mechanics/elements/laplace_p1.cpp)
+target_link_libraries(pneuma_mechanics PUBLIC pneuma_core)
+pneuma_warnings(pneuma_mechanics)
+
+# Fibre rules: muscle identity, harmonic frames, fibres, fragments, activation maps, landmarks.
+file(READ ${PROJECT_SOURCE_DIR}/config/activation_thesis.yaml PNEUMA_ACTIVATION_THESIS_YAML)
+file(WRITE ${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h.in
+     "#pragma once\n// Generated from config/activation_thesis.yaml.\ninline constexpr const char* kActivationThesisYaml = R\"PNEUMA(@PNEUMA_ACTIVATION_THESIS_YAML@)PNEUMA\";\n")
+configure_file(${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h.in ${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/activation_thesis.yaml)
+add_library(pneuma_fibres STATIC
+  anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp
+  anatomy/fibres/intercostal_fibres.cpp anatomy/fibres/diaphragm_fibres.cpp anatomy/fibres/fragments.cpp
+  anatomy/fibres/activation_rules.cpp anatomy/fibres/landmarks.cpp anatomy/fibres/build_model.cpp)
+target_link_libraries(pneuma_fibres PUBLIC pneuma_anatomy pneuma_io pneuma_mechanics)
+pneuma_warnings(pneuma_fibres)
+
 # Thorax-specific meshing domains (thin layers merged for CGAL, then restored).
 add_library(pneuma_tissue_mesh STATIC meshing/tissue_domains.cpp)
 target_link_libraries(pneuma_tissue_mesh PUBLIC pneuma_meshing pneuma_anatomy)

@@ -15,5 +15,6 @@ const StageSpec& selftest_stage_spec();
 const StageSpec& phantom_stage_spec();
 const StageSpec& labels_stage_spec();
 const StageSpec& mesh_stage_spec();
+const StageSpec& fibres_stage_spec();
 
 }  // namespace pneuma

@@ -73,9 +73,21 @@ target_compile_definitions(test_labels_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJEC
 pneuma_test(test_meshing
   SOURCES unit/meshing/mesher_test.cpp unit/meshing/mesh_repair_test.cpp
   LIBS pneuma_tissue_mesh pneuma_vtk_io)
+pneuma_test(test_verification
+  SOURCES verification/laplace_p1_test.cpp
+  LIBS pneuma_mechanics pneuma_meshing
+  LABELS verification)
+target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mesh_stage
   SOURCES pipeline/mesh_stage_test.cpp pipeline/mesh_phantom_test.cpp
   LIBS pneuma_imaging pneuma_completion pneuma_stage_catalog
   LABELS pipeline
   DEPENDS pneuma-mesh pneuma-labels)
 target_compile_definitions(test_mesh_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_fibres_stage
+  SOURCES pipeline/fibres_phantom_test.cpp
+  LIBS pneuma_fibres pneuma_meshing pneuma_vtk_io pneuma_imaging
+  LABELS pipeline
+  DEPENDS pneuma-fibres pneuma-mesh pneuma-labels)
+target_include_directories(test_fibres_stage PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_fibres_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

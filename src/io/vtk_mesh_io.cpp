@@ -8,6 +8,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
+#include <vtkSmartPointer.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -48,7 +49,7 @@ void write_xml(Data* data, const fs::path& file) {
 
 }  // namespace
 
-void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file) {
+void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file, const CellFields& extra) {
   vtkNew<vtkUnstructuredGrid> grid;
   grid->SetPoints(make_points(m));
   grid->Allocate(static_cast<vtkIdType>(m.tets.size()));
@@ -61,6 +62,25 @@ void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file) {
     label->SetValue(static_cast<vtkIdType>(t), m.tet_label[t]);
   }
   grid->GetCellData()->AddArray(label);
+  const auto n = static_cast<vtkIdType>(m.tets.size());
+  auto add_scalars = [&](auto array, const std::string& name, const auto& values) {
+    if (values.size() != m.tets.size()) throw Error("cell array " + name + ": one value per element expected");
+    array->SetName(name.c_str());
+    array->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i) array->SetValue(i, values[static_cast<std::size_t>(i)]);
+    grid->GetCellData()->AddArray(array);
+  };
+  for (const auto& [name, values] : extra.ints) add_scalars(vtkSmartPointer<vtkIntArray>::New(), name, values);
+  for (const auto& [name, values] : extra.scalars) add_scalars(vtkSmartPointer<vtkDoubleArray>::New(), name, values);
+  for (const auto& [name, values] : extra.vectors) {
+    if (values.size() != m.tets.size()) throw Error("cell array " + name + ": one vector per element expected");
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) a->SetTuple(i, values[static_cast<std::size_t>(i)].data());
+    grid->GetCellData()->AddArray(a);
+  }
   write_xml<vtkXMLUnstructuredGridWriter>(grid.GetPointer(), file);
 }
 

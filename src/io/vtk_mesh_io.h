@@ -4,12 +4,22 @@
 //  surfaces.vtp: boundary and interface triangles, cell data `labels` (2 components: the
 //  label on the side the normal leaves, the label on the other side; 0 = outside).
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "meshing/tet_mesh.h"
 
 namespace pneuma::io {
 
-void write_mesh_vtu(const meshing::TetMesh& mesh, const std::filesystem::path& file);
+// Extra per-element arrays written beside `label` (model.vtu after the fibres stage).
+struct CellFields {
+  std::vector<std::pair<std::string, std::vector<int>>> ints;
+  std::vector<std::pair<std::string, std::vector<double>>> scalars;
+  std::vector<std::pair<std::string, std::vector<Eigen::Vector3d>>> vectors;
+};
+
+void write_mesh_vtu(const meshing::TetMesh& mesh, const std::filesystem::path& file, const CellFields& extra = {});
 void write_surfaces_vtp(const meshing::TetMesh& mesh, const std::filesystem::path& file);
 // Reads mesh.vtu back (tetrahedra and `label` only); throws InputError naming the file.
 meshing::TetMesh read_mesh_vtu(const std::filesystem::path& file);

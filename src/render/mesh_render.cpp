@@ -23,8 +23,8 @@ namespace pneuma::render {
 
 namespace {
 
-void show_coloured(vtkPolyData* poly, const Palette& palette, const std::vector<std::pair<Camera, std::filesystem::path>>& views,
-                   int width, int height, const Eigen::Vector3d& centre) {
+// An actor drawing `poly` with each cell coloured by its label (cell scalars) from the palette.
+vtkNew<vtkActor> label_coloured_actor(vtkPolyData* poly, const Palette& palette) {
   vtkNew<vtkLookupTable> lut;
   fill_label_table(lut, palette);
   vtkNew<vtkPolyDataMapper> mapper;
@@ -36,6 +36,12 @@ void show_coloured(vtkPolyData* poly, const Palette& palette, const std::vector<
   mapper->ScalarVisibilityOn();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
+  return actor;
+}
+
+void show_coloured(vtkPolyData* poly, const Palette& palette, const std::vector<std::pair<Camera, std::filesystem::path>>& views,
+                   int width, int height, const Eigen::Vector3d& centre) {
+  vtkNew<vtkActor> actor = label_coloured_actor(poly, palette);
   actor->GetProperty()->EdgeVisibilityOn();
   actor->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
   actor->GetProperty()->SetLineWidth(0.6f);
@@ -113,6 +119,59 @@ void render_mesh_clipped(const MeshView& m, const Eigen::Vector3d& origin, const
   surface->SetInputData(grid);
   surface->Update();
   show_coloured(surface->GetOutput(), palette, views, width, height, 0.5 * (lo + hi));
+}
+
+void render_fibre_glyphs(const MeshView& m, const std::function<bool(int)>& context, const Glyphs& g, const Palette& palette,
+                         const std::vector<std::pair<Camera, std::filesystem::path>>& views, int width, int height) {
+  need_display();
+  if (g.at.empty()) throw Error("3D rendering: no fibres to show");
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  // the context: a faint surface
+  vtkNew<vtkCellArray> tris;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto [a, b] = m.triangle_labels[t];
+    if (!context(a) && !context(b)) continue;
+    const vtkIdType ids[3] = {m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]};
+    tris->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(to_vtk(m.points));
+  surface->SetPolys(tris);
+  vtkNew<vtkPolyDataMapper> surface_mapper;
+  surface_mapper->SetInputData(surface);
+  surface_mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> surface_actor;
+  surface_actor->SetMapper(surface_mapper);
+  surface_actor->GetProperty()->SetColor(0.75, 0.75, 0.75);
+  surface_actor->GetProperty()->SetOpacity(0.25);
+  renderer->AddActor(surface_actor);
+  // the glyphs: one line per fibre, centred on its point
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> colour;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (std::size_t i = 0; i < g.at.size(); ++i) {
+    const Eigen::Vector3d a = g.at[i] - 0.5 * g.length_mm * g.direction[i], b = g.at[i] + 0.5 * g.length_mm * g.direction[i];
+    const vtkIdType ids[2] = {pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data())};
+    lines->InsertNextCell(2, ids);
+    colour->InsertNextValue(g.label[i]);
+    lo = lo.cwiseMin(g.at[i]);
+    hi = hi.cwiseMax(g.at[i]);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetLines(lines);
+  poly->GetCellData()->SetScalars(colour);
+  vtkNew<vtkActor> actor = label_coloured_actor(poly, palette);
+  actor->GetProperty()->SetLineWidth(2.0f);
+  renderer->AddActor(actor);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->AddRenderer(renderer);
+  window->SetSize(width, height);
+  snapshot_views(renderer, window, 0.5 * (lo + hi), views, 1.2);
 }
 
 }  // namespace pneuma::render

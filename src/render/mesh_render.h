@@ -29,4 +29,16 @@ void render_mesh_surfaces(const MeshView& mesh, const std::function<bool(int)>& 
 void render_mesh_clipped(const MeshView& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal, const Palette& palette,
                          const std::vector<std::pair<Camera, std::filesystem::path>>& views, int width = 900, int height = 900);
 
+// Fibre directions as short line glyphs at the given points, coloured by label, over a faint
+// context surface (triangles with a side `context` accepts, grey, translucent).
+struct Glyphs {
+  std::vector<Eigen::Vector3d> at;
+  std::vector<Eigen::Vector3d> direction;  // unit
+  std::vector<int> label;
+  double length_mm = 6;
+};
+void render_fibre_glyphs(const MeshView& context_mesh, const std::function<bool(int)>& context, const Glyphs& glyphs,
+                         const Palette& palette, const std::vector<std::pair<Camera, std::filesystem::path>>& views, int width = 900,
+                         int height = 900);
+
 }  // namespace pneuma::render

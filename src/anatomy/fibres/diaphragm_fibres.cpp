@@ -1,0 +1,92 @@
+#include "anatomy/fibres/diaphragm_fibres.h"
+
+#include <map>
+
+#include "anatomy/label_schema.h"
+#include "mechanics/elements/laplace_p1.h"
+
+namespace pneuma::fibres {
+
+namespace {
+
+// What the diaphragm attaches to: ribs, cartilages, sternum (xiphoid), vertebrae, and the
+// chest wall's muscles between the ribs. Not soft tissue: the diaphragm also meets the
+// mediastinum next to the tendon, which is no attachment.
+bool attachment(int label) {
+  const auto d = schema::describe(static_cast<std::uint8_t>(label));
+  using T = schema::Tissue;
+  return d && (d->tissue == T::Rib || d->tissue == T::CostalCartilage || d->tissue == T::Sternum || d->tissue == T::Vertebra ||
+               d->tissue == T::ExternalIntercostal || d->tissue == T::InternalIntercostal);
+}
+
+}  // namespace
+
+void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
+  const auto& m = ctx.mesh;
+  std::vector<int> elems;
+  std::vector<std::array<int, 4>> tets;
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    if (model.muscle[t] == Muscle::DiaphragmCostal || model.muscle[t] == Muscle::DiaphragmCrural) {
+      elems.push_back(static_cast<int>(t));
+      tets.push_back(m.tets[t]);
+    }
+  if (elems.empty()) {
+    model.notes.push_back("diaphragm: no muscular diaphragm in the mesh");
+    return;
+  }
+  std::map<int, double> fixed;
+  bool has_tendon = false, has_rim = false;
+  // The insertion is the sheet's lower border on the chest wall and spine, where it meets both an
+  // attachment tissue and the abdomen (or soft tissue): fixing every node that touches the chest
+  // wall would also fix the zone of apposition's outer face, and turn the fibres across the sheet.
+  const auto below = [](int l) {
+    const auto d = schema::describe(static_cast<std::uint8_t>(l));
+    return d && (d->tissue == schema::Tissue::Abdomen || d->tissue == schema::Tissue::SoftTissue);
+  };
+  for (const auto& q : tets)
+    for (int v : q) {
+      const bool tendon = ctx.touches(v, [](int l) { return l == schema::kCentralTendon; });
+      const bool rim = ctx.touches(v, attachment) && ctx.touches(v, below);
+      if (tendon && !rim) fixed[v] = 0, has_tendon = true;
+      else if (rim && !tendon) fixed[v] = 1, has_rim = true;
+    }
+  if (!has_tendon || !has_rim) {
+    model.notes.push_back(has_tendon ? "diaphragm: no attachment to the chest wall found; fibres left out"
+                                     : "diaphragm: no central tendon found; fibres left out");
+    return;
+  }
+  const auto u = mechanics::solve_harmonic(m.points, tets, fixed);
+  std::vector<char> done(elems.size(), 0);
+  for (std::size_t i = 0; i < elems.size(); ++i) {
+    const Eigen::Vector3d g = mechanics::harmonic_gradient(u, m.points, tets[i]);
+    if (g.norm() > 1e-9) model.fibre[static_cast<std::size_t>(elems[i])] = g.normalized(), done[i] = 1;
+  }
+  // an element whose nodes are all fixed to one value (all on the tendon, or all on the rim)
+  // has no gradient: it takes the mean fibre of the elements it shares a node with
+  std::map<int, Eigen::Vector3d> at_node;
+  for (int round = 0; round < 3; ++round) {
+    at_node.clear();
+    for (std::size_t i = 0; i < elems.size(); ++i)
+      if (done[i])
+        for (int v : tets[i]) at_node[v] += model.fibre[static_cast<std::size_t>(elems[i])];
+    for (std::size_t i = 0; i < elems.size(); ++i) {
+      if (done[i]) continue;
+      Eigen::Vector3d f = Eigen::Vector3d::Zero();
+      for (int v : tets[i])
+        if (const auto it = at_node.find(v); it != at_node.end()) f += it->second;
+      if (f.norm() > 1e-9) model.fibre[static_cast<std::size_t>(elems[i])] = f.normalized(), done[i] = 2;
+    }
+  }
+  // pieces of the sheet with no fixed node at all: the crura run craniocaudally, the costal part
+  // away from the tendon
+  std::size_t guessed = 0;
+  for (std::size_t i = 0; i < elems.size(); ++i) {
+    if (done[i]) continue;
+    const std::size_t t = static_cast<std::size_t>(elems[i]);
+    model.fibre[t] = model.muscle[t] == Muscle::DiaphragmCrural ? Eigen::Vector3d(0, 0, 1) : ctx.axis.outward(ctx.centroid[t]);
+    ++guessed;
+  }
+  if (guessed) model.notes.push_back("diaphragm: " + std::to_string(guessed) + " elements in pieces with no tendon or attachment; fibres set craniocaudal (crura) or radial");
+}
+
+}  // namespace pneuma::fibres

@@ -1,0 +1,287 @@
+#include "anatomy/fibres/landmarks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
+#include "anatomy/label_schema.h"
+
+namespace pneuma::fibres {
+
+namespace {
+
+using nlohmann::json;
+using T = schema::Tissue;
+
+json vec(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+json node(const meshing::TetMesh& m, int v) { return {{"node", v}, {"position", vec(m.points[static_cast<std::size_t>(v)])}}; }
+
+bool is(int label, T tissue) {
+  const auto d = schema::describe(static_cast<std::uint8_t>(label));
+  return d && d->tissue == tissue;
+}
+bool diaphragm(int l) { return is(l, T::DiaphragmCostal) || is(l, T::DiaphragmCrural) || is(l, T::CentralTendon); }
+bool dome(int l) { return is(l, T::DiaphragmCostal) || is(l, T::CentralTendon); }  // not the crura, which run up the spine
+bool chest_wall(int l) {
+  return is(l, T::Rib) || is(l, T::CostalCartilage) || is(l, T::ExternalIntercostal) || is(l, T::InternalIntercostal) ||
+         is(l, T::SoftTissue);
+}
+
+json faces(const meshing::TetMesh& m, const std::function<bool(int, int)>& pick) {
+  json out = json::array();
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const auto [a, b] = m.triangle_labels[f];
+    if (pick(a, b)) out.push_back({m.triangles[f][0], m.triangles[f][1], m.triangles[f][2]});
+    else if (pick(b, a)) out.push_back({m.triangles[f][0], m.triangles[f][2], m.triangles[f][1]});
+  }
+  return out;
+}
+
+}  // namespace
+
+RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector<Eigen::Vector3d>& contacts, const BodyAxis& body) {
+  RibAxis r;
+  if (pts.empty()) return r;
+  // the head: the rib's most medial point (the rib runs laterally from its head)
+  const double side = pts.front().x() >= body.centre.x() ? 1 : -1;
+  Eigen::Vector3d h0 = pts.front();
+  for (const auto& q : pts)
+    if (side * q.x() < side * h0.x()) h0 = q;
+  // The neck axis is a chord (the rib's centreline bends between head and tubercle), between the
+  // centres of two sections of the rib: 4 mm in from its head end and 25 mm further along. A
+  // section is the centroid of the rib's nodes in a 4 mm slab across the current axis estimate,
+  // near its expected centre; starting from the direction to the nodes 20-25 mm from the head,
+  // the estimate is refined twice.
+  auto section = [&](const Eigen::Vector3d& at, const Eigen::Vector3d& u) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (const auto& q : pts) {
+      if (std::abs((q - at).dot(u)) <= 2 && (q - at).norm() <= 14) c += q, ++n;
+    }
+    return n > 0 ? Eigen::Vector3d(c / n) : at;
+  };
+  Eigen::Vector3d far = Eigen::Vector3d::Zero();
+  int nf = 0;
+  for (const auto& q : pts) {
+    const double d = (q - h0).norm();
+    if (d >= 20 && d <= 25) far += q, ++nf;
+  }
+  if (nf == 0) {
+    r.head = r.tubercle = h0;
+    r.axis = body.outward(h0);
+    return r;
+  }
+  Eigen::Vector3d u = (far / nf - h0).normalized();
+  Eigen::Vector3d h = h0, t = h0;
+  for (int round = 0; round < 3; ++round) {
+    h = section(h0 + 4 * u, u);
+    t = section(h + 25 * u, u);
+    u = (t - h).normalized();
+  }
+  // Where the rib meets its vertebra twice (head on the body, tubercle on the transverse
+  // process), the joints locate the neck: the two contact patches give its ends, and sections of
+  // the rib through them (not the patches themselves, which lie on the rib's surface) its axis.
+  std::vector<Eigen::Vector3d> near_head, near_tubercle;
+  for (const auto& c : contacts) ((c - h0).norm() < 12 ? near_head : near_tubercle).push_back(c);
+  auto mean_of = [](const std::vector<Eigen::Vector3d>& v) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& q : v) c += q;
+    return Eigen::Vector3d(c / static_cast<double>(v.size()));
+  };
+  if (!near_head.empty() && near_tubercle.size() >= 3) {
+    const Eigen::Vector3d ph = mean_of(near_head), pt = mean_of(near_tubercle);
+    u = (pt - ph).normalized();
+    for (int round = 0; round < 3; ++round) {
+      h = section(ph + 3 * u, u);
+      t = section(pt, u);
+      u = (t - h).normalized();
+    }
+    r.from_joint = true;
+  }
+  r.head = h;
+  r.tubercle = t;
+  r.axis = u;
+  return r;
+}
+
+json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVolume* tissue) {
+  const auto& m = ctx.mesh;
+  const auto& P = m.points;
+  json out;
+  json missing = json::array();
+  auto miss = [&](const std::string& what, const std::string& why) { missing.push_back({{"landmark", what}, {"why", why}}); };
+
+  // point a: mid-sternum
+  const auto sternum = ctx.nodes_of([](int l) { return l == schema::kSternum; });
+  if (sternum.empty()) miss("point_a", "no sternum in the mesh");
+  else {
+    double zlo = 1e300, zhi = -1e300;
+    for (int v : sternum) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z()), zhi = std::max(zhi, P[static_cast<std::size_t>(v)].z());
+    const double zmid = 0.5 * (zlo + zhi);
+    // the centre of the sternum's cross-section at mid-height, and the node nearest to it
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int v : sternum)
+      if (std::abs(P[static_cast<std::size_t>(v)].z() - zmid) <= 5) c += P[static_cast<std::size_t>(v)], ++n;
+    c /= std::max(n, 1);
+    int best = sternum.front();
+    for (int v : sternum)
+      if ((P[static_cast<std::size_t>(v)] - c).norm() < (P[static_cast<std::size_t>(best)] - c).norm()) best = v;
+    out["point_a"] = node(m, best);
+  }
+
+  // ribs
+  json ribs = json::array();
+  for (int side : {+1, -1})
+    for (int k = 1; k <= 12; ++k) {
+      const int label = schema::rib(side, k);
+      const auto nodes = ctx.nodes_of([&](int l) { return l == label; });
+      const std::string name = schema::label_name(static_cast<std::uint8_t>(label));
+      if (nodes.empty()) {
+        miss(name, "not in the mesh");
+        continue;
+      }
+      int lateral = nodes.front();
+      for (int v : nodes)
+        if (side * P[static_cast<std::size_t>(v)].x() > side * P[static_cast<std::size_t>(lateral)].x()) lateral = v;
+      // the neck axis from the rib's voxels when the labels are given (1-2 mm sections resolve
+      // it better than the mesh's nodes), else from its nodes
+      std::vector<Eigen::Vector3d> pts, contacts;
+      if (tissue) {
+        const Grid& g = tissue->grid;
+        auto vertebra_at = [&](int i, int j, int kz) {
+          return i >= 0 && j >= 0 && kz >= 0 && i < g.size[0] && j < g.size[1] && kz < g.size[2] &&
+                 schema::is_vertebra(tissue->at(i, j, kz));
+        };
+        for (int kz = 0; kz < g.size[2]; ++kz)
+          for (int j = 0; j < g.size[1]; ++j)
+            for (int i = 0; i < g.size[0]; ++i)
+              if (tissue->at(i, j, kz) == label) {
+                pts.push_back(g.point(i, j, kz));
+                if (vertebra_at(i - 1, j, kz) || vertebra_at(i + 1, j, kz) || vertebra_at(i, j - 1, kz) || vertebra_at(i, j + 1, kz) ||
+                    vertebra_at(i, j, kz - 1) || vertebra_at(i, j, kz + 1))
+                  contacts.push_back(g.point(i, j, kz));
+              }
+      }
+      const bool from_voxels = !pts.empty();
+      if (!from_voxels)
+        for (int v : nodes) {
+          pts.push_back(P[static_cast<std::size_t>(v)]);
+          if (ctx.touches(v, [](int l) { return schema::is_vertebra(static_cast<std::uint8_t>(l)); })) contacts.push_back(P[static_cast<std::size_t>(v)]);
+        }
+      const RibAxis a = rib_neck_axis(pts, contacts, ctx.axis);
+      json r = {{"rib", name}, {"side", side > 0 ? "left" : "right"}, {"index", k}, {"label", label}, {"nodes", nodes},
+                {"lateral_extreme", node(m, lateral)}, {"costovertebral_joint", vec(a.head)}, {"costotransverse_joint", vec(a.tubercle)},
+                {"neck_axis", vec(a.axis)}, {"head_at_vertebra", a.from_joint},
+                {"neck_axis_from", from_voxels ? "voxels" : "mesh nodes"}};
+      ribs.push_back(r);
+    }
+  out["ribs"] = ribs;
+
+  // diaphragm domes: the highest node of the diaphragm's upper surface on each side
+  json dia;
+  std::array<int, 2> apex{-1, -1};  // right, left
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const auto [a, b] = m.triangle_labels[f];
+    if (!(dome(a) != dome(b))) continue;
+    const int other = dome(a) ? b : a;
+    if (!is(other, T::Pleura) && !is(other, T::Lung)) continue;  // the domes: the upper surface under the lungs
+    for (int v : m.triangles[f]) {
+      // the domes lie under the lungs, lateral to the mediastinum: columns of "diaphragm" that
+      // the labels stage may raise along the spine (aorta, oesophagus) are not domes
+      if (std::abs(P[static_cast<std::size_t>(v)].x() - ctx.axis.centre.x()) < 30) continue;
+      const int s = P[static_cast<std::size_t>(v)].x() >= ctx.axis.centre.x() ? 1 : 0;
+      int& best = apex[static_cast<std::size_t>(s)];
+      if (best < 0 || P[static_cast<std::size_t>(v)].z() > P[static_cast<std::size_t>(best)].z()) best = v;
+    }
+  }
+  if (apex[0] < 0 || apex[1] < 0) miss("diaphragm", "no upper diaphragm surface on both sides");
+  else {
+    const Eigen::Vector3d r = P[static_cast<std::size_t>(apex[0])], l = P[static_cast<std::size_t>(apex[1])];
+    dia["right_dome_apex"] = node(m, apex[0]);
+    dia["left_dome_apex"] = node(m, apex[1]);
+    dia["plane_Z_x"] = r.x();
+    dia["plane_X_y"] = 0.5 * (r.y() + l.y());
+    dia["lines"] = {{"L1", {{"x", r.x()}, {"y", r.y()}}},
+                    {"L2", {{"x", r.x()}, {"y", r.y() - p.line_offset_mm}}},
+                    {"L3", {{"x", r.x()}, {"y", r.y() + p.line_offset_mm}}}};
+    out["diaphragm"] = dia;
+  }
+
+  // airway openings: lung nodes around the hilum
+  for (int side : {+1, -1}) {
+    const int lung = schema::lung(side), pleura = schema::pleura(side);
+    const std::string key = side > 0 ? "airway_opening_left" : "airway_opening_right";
+    const auto lung_nodes = ctx.nodes_of([&](int l) { return l == lung; });
+    const auto surface = ctx.nodes_of([&](int l) { return l == pleura; });
+    if (lung_nodes.empty()) {
+      miss(key, "no lung in the mesh");
+      continue;
+    }
+    double zlo = 1e300, zhi = -1e300;
+    for (int v : lung_nodes) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z()), zhi = std::max(zhi, P[static_cast<std::size_t>(v)].z());
+    const double zmid = 0.5 * (zlo + zhi);
+    int hilum = -1;
+    for (int v : surface.empty() ? lung_nodes : surface)
+      if (std::abs(P[static_cast<std::size_t>(v)].z() - zmid) <= 10 &&
+          (hilum < 0 || side * (P[static_cast<std::size_t>(v)].x() - ctx.axis.centre.x()) < side * (P[static_cast<std::size_t>(hilum)].x() - ctx.axis.centre.x())))
+        hilum = v;
+    if (hilum < 0) {
+      miss(key, "no lung surface at mid-height");
+      continue;
+    }
+    std::vector<int> set;
+    for (int v : lung_nodes)
+      if ((P[static_cast<std::size_t>(v)] - P[static_cast<std::size_t>(hilum)]).norm() <= p.hilum_radius_mm) set.push_back(v);
+    if (set.empty()) miss(key, "no lung node near the hilum");
+    else out[key] = {{"hilum", node(m, hilum)}, {"nodes", set}};
+  }
+
+  // sternal loading surface: outer triangles over the lower half of the sternum, facing forward
+  if (!sternum.empty()) {
+    double zlo = 1e300, zhi = -1e300;
+    for (int v : sternum) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z()), zhi = std::max(zhi, P[static_cast<std::size_t>(v)].z());
+    json tris = json::array();
+    for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+      if (m.triangle_labels[f][1] != 0) continue;
+      const auto& t = m.triangles[f];
+      const Eigen::Vector3d c = (P[static_cast<std::size_t>(t[0])] + P[static_cast<std::size_t>(t[1])] + P[static_cast<std::size_t>(t[2])]) / 3;
+      const Eigen::Vector3d nrm = (P[static_cast<std::size_t>(t[1])] - P[static_cast<std::size_t>(t[0])]).cross(P[static_cast<std::size_t>(t[2])] - P[static_cast<std::size_t>(t[0])]);
+      if (nrm.y() < 0 && std::abs(c.x() - ctx.axis.centre.x()) <= p.sternal_load_half_width_mm && c.z() >= zlo && c.z() <= 0.5 * (zlo + zhi))
+        tris.push_back({t[0], t[1], t[2]});
+    }
+    if (tris.empty()) miss("sternal_loading", "no outer surface in front of the lower sternum");
+    else out["sternal_loading"] = tris;
+  } else {
+    miss("sternal_loading", "no sternum in the mesh");
+  }
+
+  // fixed vertebral nodes: the bottom of the lowest vertebra
+  const auto vert = ctx.nodes_of([](int l) { return schema::is_vertebra(static_cast<std::uint8_t>(l)); });
+  if (vert.empty()) miss("fixed_vertebral", "no vertebra in the mesh");
+  else {
+    double zlo = 1e300;
+    for (int v : vert) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z());
+    std::vector<int> fixed;
+    for (int v : vert)
+      if (P[static_cast<std::size_t>(v)].z() <= zlo + 5) fixed.push_back(v);
+    out["fixed_vertebral"] = fixed;
+  }
+
+  auto face_set = [&](const std::string& key, const std::function<bool(int, int)>& pick, const std::string& why) {
+    json f = faces(m, pick);
+    if (f.empty()) miss(key, why);
+    else out[key] = f;
+  };
+  face_set("lower_diaphragm_surface", [](int a, int b) { return diaphragm(a) && b == schema::kAbdomen; }, "no diaphragm | abdomen interface");
+  face_set("inner_thorax_surface", [](int a, int b) { return is(a, T::Pleura) && !is(b, T::Lung) && !is(b, T::Pleura); },
+           "no pleural layer");
+  face_set("contact", [](int a, int b) { return diaphragm(a) && chest_wall(b); }, "the diaphragm touches no chest wall");
+  out["missing"] = missing;
+  return out;
+}
+
+}  // namespace pneuma::fibres

@@ -1,0 +1,40 @@
+#pragma once
+// Landmarks (landmarks.json): the points, node sets and faces the solver loads and fixes and the
+// measurements read, found by rules on any patient mesh. Each entry that cannot be found on this
+// mesh is listed under "missing" with the reason instead.
+//   point_a                    mid-sternum: the sternum node nearest the centre of its mid-height section
+//   ribs[]                     per rib: node set, lateral extreme, costovertebral and
+//                              costotransverse joint centres, neck axis (unit, head -> tubercle)
+//   diaphragm                  dome apexes (highest node of the diaphragm | lung surface, each
+//                              side), plane Z (sagittal through the right apex), plane X (coronal
+//                              through both), lines L1 (through the right apex), L2 (ventral) and
+//                              L3 (dorsal) in plane Z (DESIGN.md "Diaphragm lines")
+//   airway_opening_{left,right} lung nodes within hilum_radius_mm of the hilum (the lung's most
+//                              medial surface point at mid-height)
+//   sternal_loading            outer-surface triangles over the lower sternum (CPR)
+//   fixed_vertebral            nodes on the lowest 5 mm of the lowest vertebra
+//   lower_diaphragm_surface    diaphragm | abdomen triangles (abdominal pressure)
+//   inner_thorax_surface       pleural layer | non-lung triangles (pleural pressure, thorax-only)
+//   contact                    diaphragm | chest-wall triangles (zone of apposition), both sides
+#include <nlohmann/json.hpp>
+
+#include "anatomy/fibres/fibre_model.h"
+#include "anatomy/fibres/mesh_context.h"
+
+namespace pneuma::fibres {
+
+// `tissue` (optional): the labels the mesh was made from, for the rib neck axes.
+nlohmann::json find_landmarks(const MeshContext& ctx, const FibreParams& params, const LabelVolume* tissue = nullptr);
+
+// The neck axis of one rib: the chord from the centre of its head end (about its most medial
+// point; head_at_vertebra: a vertebra touches it within 10 mm) to the centre of its section about
+// 22 mm along, unit, pointing away from the head.
+struct RibAxis {
+  Eigen::Vector3d head, tubercle, axis;
+  bool from_joint = false;  // found from the two joints with the vertebra
+};
+// `contacts`: the rib's points touching a vertebra. When they form two patches (head and
+// tubercle), sections of the rib through the patches give the axis (from_joint).
+RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& rib_points, const std::vector<Eigen::Vector3d>& contacts, const BodyAxis& body);
+
+}  // namespace pneuma::fibres
