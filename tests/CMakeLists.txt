@@ -6,8 +6,10 @@ target_compile_definitions(pneuma_test_support PUBLIC PNEUMA_TEST_BIN_DIR="${CMA
 target_link_libraries(pneuma_test_support PUBLIC GTest::gtest GTest::gtest_main)
 
 # pneuma_test(<name> SOURCES ... LIBS ... [LABELS ...] [DEPENDS targets...])
+# WHOLE: one ctest entry for the binary (for suites that share an expensive fixture, which
+# gtest_discover_tests would rebuild once per test).
 function(pneuma_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "" "SOURCES;LIBS;LABELS;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pneuma_test_support ${ARG_LIBS})
   pneuma_warnings(${name})
@@ -18,7 +20,12 @@ function(pneuma_test name)
   if(NOT labels)
     set(labels unit)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  if(ARG_WHOLE)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 pneuma_test(test_core
@@ -84,7 +91,7 @@ pneuma_test(test_mesh_stage
   LABELS pipeline
   DEPENDS pneuma-mesh pneuma-labels)
 target_compile_definitions(test_mesh_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-pneuma_test(test_fibres_stage
+pneuma_test(test_fibres_stage WHOLE
   SOURCES pipeline/fibres_phantom_test.cpp
   LIBS pneuma_fibres pneuma_meshing pneuma_vtk_io pneuma_imaging
   LABELS pipeline
