@@ -17,6 +17,7 @@
 #include "anatomy/label_schema.h"
 #include "imaging/image_io.h"
 #include "io/vtk_mesh_io.h"
+#include "mechanics/elements/laplace_p1.h"
 #include "meshing/mesh_topology.h"
 #include "test_support.h"
 
@@ -99,17 +100,65 @@ TEST_F(FibresPhantom, EveryMuscleElementHasAUnitFibre) {
   EXPECT_GT(muscles, 50000u);
 }
 
-// Not met yet: mean |f . n| 0.30 against the 0.2 set here (issue 6 stays open). Disabled, not loosened.
+// Not met yet: mean |f . n| 0.25 against the 0.2 set here (issue 6 stays open). Disabled, not loosened.
 TEST_F(FibresPhantom, DISABLED_FibresAreTangentToTheirSheet) {
   const auto& m = *model_;
-  // The sheet's own normal at each element: the normal of the nearest triangle of the sheet's
-  // outer face (intercostal | soft tissue), a single surface element, not the stage's mean.
+  // The sheet's normal, independently of the stage: the gradient of a harmonic field through
+  // the thickness of each interspace sheet, 0 on its inner face (the internal layer's nodes on
+  // another tissue than the layers and the bones) and 1 on its outer face (the external layer's).
   using T = schema::Tissue;
-  const auto outer = faces_between([](T x) { return x == T::InternalIntercostal || x == T::ExternalIntercostal; },
-                                   [](T x) { return x == T::SoftTissue; });
-  ASSERT_GT(outer.size(), 1000u);
+  auto tissue_of = [](int l) {
+    const auto d = schema::describe(static_cast<std::uint8_t>(l));
+    return d ? d->tissue : T::Background;
+  };
+  std::vector<std::vector<int>> node_labels(mesh_->points.size());
+  for (std::size_t t = 0; t < mesh_->tets.size(); ++t)
+    for (int v : mesh_->tets[t]) node_labels[static_cast<std::size_t>(v)].push_back(mesh_->tet_label[t]);
+  auto touches = [&](int v, T x) {
+    for (int l : node_labels[static_cast<std::size_t>(v)])
+      if (tissue_of(l) == x) return true;
+    return false;
+  };
   double sum = 0;
   int n = 0;
+  for (int side : {1, -1})
+    for (int k = 1; k <= 10; ++k) {
+      std::vector<std::size_t> elems;
+      std::vector<std::array<int, 4>> tets;
+      for (std::size_t t = 0; t < m.muscle.size(); ++t)
+        if (intercostal(m.muscle[t]) && m.side[t] == side && m.interspace[t] == k) elems.push_back(t), tets.push_back(mesh_->tets[t]);
+      std::map<int, double> fixed;
+      for (const auto& q : tets)
+        for (int v : q) {
+          bool free_face = false;
+          for (int l : node_labels[static_cast<std::size_t>(v)]) {
+            const T x = tissue_of(l);
+            free_face |= x != T::ExternalIntercostal && x != T::InternalIntercostal && x != T::ParasternalIntercostal && x != T::Rib &&
+                         x != T::CostalCartilage;
+          }
+          if (!free_face) continue;
+          const bool ext = touches(v, T::ExternalIntercostal), inn = touches(v, T::InternalIntercostal);
+          if (ext != inn) fixed[v] = ext ? 1.0 : 0.0;
+        }
+      bool zero = false, one = false;
+      for (const auto& [v, u] : fixed) (u > 0.5 ? one : zero) = true;
+      if (!zero || !one) continue;
+      const auto u = mechanics::solve_harmonic(mesh_->points, tets, fixed);
+      for (std::size_t i = 0; i < elems.size(); i += 3) {
+        const Eigen::Vector3d g = mechanics::harmonic_gradient(u, mesh_->points, tets[i]);
+        if (g.norm() < 1e-3) continue;  // an element inside one face only: no direction
+        sum += std::abs(m.fibre[elems[i]].dot(g.normalized()));
+        ++n;
+      }
+    }
+  ASSERT_GT(n, 1000);
+  std::cout << "mean |f . n| over " << n << " intercostal elements, n from a through-thickness field: " << sum / n << "\n";
+  EXPECT_LT(sum / n, 0.2);  // within about 11 deg of the sheet on average
+  // and against the nearest triangle of the outer face (intercostal | soft tissue)
+  const auto outer = faces_between([](T x) { return x == T::InternalIntercostal || x == T::ExternalIntercostal; },
+                                   [](T x) { return x == T::SoftTissue; });
+  double s2 = 0;
+  int n2 = 0;
   for (std::size_t t = 0; t < m.muscle.size(); t += 11) {
     if (m.muscle[t] != Muscle::External) continue;
     const Eigen::Vector3d c = centroid(t);
@@ -117,12 +166,10 @@ TEST_F(FibresPhantom, DISABLED_FibresAreTangentToTheirSheet) {
     for (const auto& o : outer)
       if (!best || (o.first - c).squaredNorm() < (best->first - c).squaredNorm()) best = &o;
     if ((best->first - c).norm() > 4) continue;
-    sum += std::abs(m.fibre[t].dot(best->second));
-    ++n;
+    s2 += std::abs(m.fibre[t].dot(best->second));
+    ++n2;
   }
-  ASSERT_GT(n, 300);
-  std::cout << "mean |f . n| over " << n << " external intercostal elements near their outer face: " << sum / n << "\n";
-  EXPECT_LT(sum / n, 0.2);  // within about 11 deg of the sheet on average
+  std::cout << "mean |f . n| over " << n2 << " external elements, n of the nearest outer-face triangle: " << s2 / n2 << "\n";
 }
 
 TEST_F(FibresPhantom, ExternalAndInternalCrossAtALargeAngle) {
