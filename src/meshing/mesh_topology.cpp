@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace pneuma::meshing {
@@ -99,6 +100,28 @@ double tet_volume(const TetMesh& m, int t) {
   const auto& q = m.tets[static_cast<std::size_t>(t)];
   const Eigen::Vector3d& a = m.points[static_cast<std::size_t>(q[0])];
   return (m.points[static_cast<std::size_t>(q[1])] - a).cross(m.points[static_cast<std::size_t>(q[2])] - a).dot(m.points[static_cast<std::size_t>(q[3])] - a) / 6;
+}
+
+double element_quality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                       double rel_flat) {
+  const Eigen::Vector3d e1 = b - a, e2 = c - a, e3 = d - a;
+  const double scale = std::max({e1.squaredNorm(), e2.squaredNorm(), e3.squaredNorm()});
+  if (e1.cross(e2).dot(e3) <= rel_flat * scale * std::sqrt(scale)) return -1;
+  return dihedral_min_deg(a, b, c, d);
+}
+
+double star_quality(const TetMesh& m, const VertexStars& stars, int v, const Eigen::Vector3d& x, double rel_flat) {
+  double q = 180;
+  for (const int* it = stars.begin(v); it != stars.end(v); ++it) {
+    const auto& t = m.tets[static_cast<std::size_t>(*it)];
+    Eigen::Vector3d c[4];
+    for (int i = 0; i < 4; ++i)
+      c[i] = t[static_cast<std::size_t>(i)] == v ? x : m.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
+    const double e = element_quality(c[0], c[1], c[2], c[3], rel_flat);
+    if (e < 0) return -1;
+    q = std::min(q, e);
+  }
+  return q;
 }
 
 }  // namespace pneuma::meshing

@@ -34,4 +34,12 @@ std::vector<int> label_components(const TetMesh& mesh, const std::vector<std::ar
 
 double tet_volume(const TetMesh& mesh, int t);
 
+// Smallest dihedral angle (deg) of (a, b, c, d); -1 when 6 x its signed volume is at most
+// rel_flat x L^3, L the longest edge from a (0: refuse only flat or inverted elements).
+double element_quality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                       double rel_flat);
+
+// The smallest element_quality over v's star with v moved to x (-1 if any element is refused).
+double star_quality(const TetMesh& mesh, const VertexStars& stars, int v, const Eigen::Vector3d& x, double rel_flat);
+
 }  // namespace pneuma::meshing

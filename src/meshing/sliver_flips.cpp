@@ -21,13 +21,10 @@ double signed_volume(const TetMesh& m, const Tet& t) {
   return (m.points[static_cast<std::size_t>(t[1])] - a).cross(m.points[static_cast<std::size_t>(t[2])] - a).dot(m.points[static_cast<std::size_t>(t[3])] - a);
 }
 
-// Smallest dihedral angle of a candidate tetrahedron; -1 if it is flat or inverted.
+// Smallest dihedral angle of a candidate tetrahedron; -1 if it is (nearly) flat or inverted.
 double quality(const TetMesh& m, const Tet& t) {
-  const Eigen::Vector3d &a = m.points[static_cast<std::size_t>(t[0])], &b = m.points[static_cast<std::size_t>(t[1])],
-                        &c = m.points[static_cast<std::size_t>(t[2])], &d = m.points[static_cast<std::size_t>(t[3])];
-  const double scale = std::max({(b - a).squaredNorm(), (c - a).squaredNorm(), (d - a).squaredNorm()});
-  if (signed_volume(m, t) <= 1e-9 * scale * std::sqrt(scale)) return -1;
-  return dihedral_min_deg(a, b, c, d);
+  return element_quality(m.points[static_cast<std::size_t>(t[0])], m.points[static_cast<std::size_t>(t[1])],
+                         m.points[static_cast<std::size_t>(t[2])], m.points[static_cast<std::size_t>(t[3])], 1e-9);
 }
 
 bool has(const Tet& t, int v) { return std::find(t.begin(), t.end(), v) != t.end(); }

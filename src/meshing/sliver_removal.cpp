@@ -13,6 +13,14 @@ namespace pneuma::meshing {
 
 namespace {
 
+constexpr double kRelFlat = 1e-9;  // as the flips: nearly flat counts as flat
+
+double angle_of(const TetMesh& m, int t) {
+  const auto& q = m.tets[static_cast<std::size_t>(t)];
+  return dihedral_min_deg(m.points[static_cast<std::size_t>(q[0])], m.points[static_cast<std::size_t>(q[1])],
+                          m.points[static_cast<std::size_t>(q[2])], m.points[static_cast<std::size_t>(q[3])]);
+}
+
 class Relocator {
  public:
   Relocator(TetMesh& mesh, const SliverOptions& o, const std::vector<Eigen::Vector3d>& origin, const std::vector<char>& on_surface)
@@ -20,25 +28,10 @@ class Relocator {
 
   const VertexStars& stars() const { return stars_; }
 
-  double tet_angle(int t) const {
-    const auto& q = m_.tets[static_cast<std::size_t>(t)];
-    return dihedral_min_deg(p(q[0]), p(q[1]), p(q[2]), p(q[3]));
-  }
+  double tet_angle(int t) const { return angle_of(m_, t); }
 
-  // Smallest dihedral angle of v's star with v at x; -1 if a tetrahedron flattens or inverts.
-  double star_quality(int v, const Eigen::Vector3d& x) const {
-    double q = 180;
-    for (const int* it = stars_.begin(v); it != stars_.end(v); ++it) {
-      const auto& t = m_.tets[static_cast<std::size_t>(*it)];
-      Eigen::Vector3d c[4];
-      for (int i = 0; i < 4; ++i) c[i] = t[static_cast<std::size_t>(i)] == v ? x : p(t[static_cast<std::size_t>(i)]);
-      const Eigen::Vector3d e1 = c[1] - c[0], e2 = c[2] - c[0], e3 = c[3] - c[0];
-      const double scale = std::max({e1.squaredNorm(), e2.squaredNorm(), e3.squaredNorm()});
-      if (e1.cross(e2).dot(e3) <= 1e-9 * scale * std::sqrt(scale)) return -1;
-      q = std::min(q, dihedral_min_deg(c[0], c[1], c[2], c[3]));
-    }
-    return q;
-  }
+  // Smallest dihedral angle of v's star with v at x; -1 if an element flattens or inverts.
+  double star_quality(int v, const Eigen::Vector3d& x) const { return meshing::star_quality(m_, stars_, v, x, kRelFlat); }
 
   // Gradient ascent on the star's smallest angle inside v's trust ball; true if v moved.
   bool relocate(int v) {
@@ -92,7 +85,6 @@ class Relocator {
   double max_surface_move() const { return max_surface_move_; }
 
  private:
-  const Eigen::Vector3d& p(int i) const { return m_.points[static_cast<std::size_t>(i)]; }
   TetMesh& m_;
   const SliverOptions& o_;
   VertexStars stars_;
@@ -116,11 +108,6 @@ std::vector<char> surface_vertices(const TetMesh& mesh) {
   return on;
 }
 
-double angle_of(const TetMesh& m, int t) {
-  const auto& q = m.tets[static_cast<std::size_t>(t)];
-  return dihedral_min_deg(m.points[static_cast<std::size_t>(q[0])], m.points[static_cast<std::size_t>(q[1])],
-                          m.points[static_cast<std::size_t>(q[2])], m.points[static_cast<std::size_t>(q[3])]);
-}
 
 // Sorted (angle, index) of the listed tetrahedra below target, worst first, ties by index.
 std::vector<std::pair<double, int>> below_target(const TetMesh& m, const std::vector<int>& tets, double target) {

@@ -13,23 +13,9 @@ namespace pneuma::meshing {
 
 namespace {
 
-// Smallest dihedral angle of v's star with v at x; -1 if an element flattens or inverts.
-double star_quality(const TetMesh& m, const VertexStars& stars, int v, const Eigen::Vector3d& x) {
-  double q = 180;
-  for (const int* it = stars.begin(v); it != stars.end(v); ++it) {
-    const auto& t = m.tets[static_cast<std::size_t>(*it)];
-    Eigen::Vector3d c[4];
-    for (int i = 0; i < 4; ++i)
-      c[i] = t[static_cast<std::size_t>(i)] == v ? x : m.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
-    if ((c[1] - c[0]).cross(c[2] - c[0]).dot(c[3] - c[0]) <= 0) return -1;
-    q = std::min(q, dihedral_min_deg(c[0], c[1], c[2], c[3]));
-  }
-  return q;
-}
-
-std::map<int, double> volumes(const TetMesh& m, const std::function<int(int)>& group) {
+std::map<int, double> volumes(const TetMesh& m, const std::vector<int>& tet_group) {
   std::map<int, double> v;
-  for (std::size_t t = 0; t < m.tets.size(); ++t) v[group(m.tet_label[t])] += tet_volume(m, static_cast<int>(t));
+  for (std::size_t t = 0; t < m.tets.size(); ++t) v[tet_group[t]] += tet_volume(m, static_cast<int>(t));
   return v;
 }
 
@@ -46,13 +32,13 @@ VolumeCorrectionReport correct_volumes(TetMesh& m, const std::map<int, double>& 
   const std::vector<Eigen::Vector3d> origin = m.points;
   std::vector<char> moved(m.points.size(), 0);
   auto ratios = [&](std::map<int, double>& out) {
-    const auto v = volumes(m, group);
+    const auto v = volumes(m, tet_group);
     for (const auto& [l, t] : target) out[l] = (v.count(l) ? v.at(l) : 0.0) / t;
   };
   ratios(r.ratio_before);
   std::map<int, double> previous;
   for (int pass = 0; pass < o.passes; ++pass) {
-    const auto vol = volumes(m, group);
+    const auto vol = volumes(m, tet_group);
     std::map<int, double> area;
     for (std::size_t t = 0; t < m.tets.size(); ++t)
       for (int f = 0; f < 4; ++f) {
@@ -109,9 +95,9 @@ VolumeCorrectionReport correct_volumes(TetMesh& m, const std::map<int, double>& 
         Eigen::Vector3d x = m.points[v] + step;
         const Eigen::Vector3d from_origin = x - origin[v];
         if (from_origin.norm() > o.max_offset_mm) x = origin[v] + from_origin * (o.max_offset_mm / from_origin.norm());
-        const double after = star_quality(m, stars, vi, x);
+        const double after = star_quality(m, stars, vi, x, 0);
         if (after < o.min_dihedral_floor_deg && floor < 0)
-          floor = std::min(star_quality(m, stars, vi, m.points[v]), o.min_dihedral_floor_deg);
+          floor = std::min(star_quality(m, stars, vi, m.points[v], 0), o.min_dihedral_floor_deg);
         if (after >= o.min_dihedral_floor_deg || after >= floor) {
           m.points[v] = x;
           moved[v] = 1;

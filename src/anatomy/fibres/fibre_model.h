@@ -39,7 +39,6 @@ struct FibreModel {
   std::vector<int> interspace;              // 1..11 for intercostal elements, 0 otherwise
   std::vector<int> fragment;                // 1..8 (dorsal -> ventral) for intercostal elements, 0 otherwise
   std::vector<Eigen::Vector3d> fibre;       // unit, or zero where there is no muscle
-  std::vector<Eigen::Vector3d> sheet_normal;  // intercostal: outward chest-wall normal; zero elsewhere
   std::vector<double> ventral;              // 0 dorsal extreme .. 1 ventral extreme of the element's layer
   std::vector<double> interspace_position;  // 0 at the layer's highest interspace .. 1 at its lowest
   std::vector<double> sternal_position;     // parasternal: 0 at the sternum .. 1 at the costochondral junction

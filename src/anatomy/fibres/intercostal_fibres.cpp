@@ -19,7 +19,6 @@ constexpr double kRad = 3.14159265358979323846 / 180;
 void intercostal_fibres(const MeshContext& ctx, const FibreParams& p, FibreModel& model) {
   const auto& m = ctx.mesh;
   model.fibre.assign(m.tets.size(), Eigen::Vector3d::Zero());
-  model.sheet_normal.assign(m.tets.size(), Eigen::Vector3d::Zero());
   for (int side : {+1, -1})
     for (int k = 1; k <= 11; ++k) {
       std::vector<int> elems;
@@ -84,7 +83,6 @@ void intercostal_fibres(const MeshContext& ctx, const FibreParams& p, FibreModel
         if (model.muscle[t] == Muscle::Internal) b = p.internal_angle_deg, along = -1;
         if (model.muscle[t] == Muscle::Parasternal) b = p.parasternal_angle_deg, along = -1;
         model.fibre[t] = (along * std::cos(b * kRad) * tdir - std::sin(b * kRad) * a).normalized();
-        model.sheet_normal[t] = n;
       }
     }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -38,6 +39,36 @@ json faces(const meshing::TetMesh& m, const std::function<bool(int, int)>& pick)
     else if (pick(b, a)) out.push_back({m.triangles[f][0], m.triangles[f][2], m.triangles[f][1]});
   }
   return out;
+}
+
+// Lowest and highest z of the nodes.
+std::pair<double, double> z_range(const std::vector<Eigen::Vector3d>& P, const std::vector<int>& nodes) {
+  double lo = 1e300, hi = -1e300;
+  for (int v : nodes) lo = std::min(lo, P[static_cast<std::size_t>(v)].z()), hi = std::max(hi, P[static_cast<std::size_t>(v)].z());
+  return {lo, hi};
+}
+
+// Every rib's voxel centres, and those touching a vertebra (6-neighbours), in one pass.
+struct RibVoxels {
+  std::map<int, std::vector<Eigen::Vector3d>> points, contacts;
+};
+RibVoxels rib_voxels(const LabelVolume& l) {
+  RibVoxels r;
+  const Grid& g = l.grid;
+  auto vertebra_at = [&](int i, int j, int k) {
+    return i >= 0 && j >= 0 && k >= 0 && i < g.size[0] && j < g.size[1] && k < g.size[2] && schema::is_vertebra(l.at(i, j, k));
+  };
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const auto id = l.at(i, j, k);
+        if (!schema::is_rib(id)) continue;
+        r.points[id].push_back(g.point(i, j, k));
+        if (vertebra_at(i - 1, j, k) || vertebra_at(i + 1, j, k) || vertebra_at(i, j - 1, k) || vertebra_at(i, j + 1, k) ||
+            vertebra_at(i, j, k - 1) || vertebra_at(i, j, k + 1))
+          r.contacts[id].push_back(g.point(i, j, k));
+      }
+  return r;
 }
 
 }  // namespace
@@ -118,8 +149,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
   const auto sternum = ctx.nodes_of([](int l) { return l == schema::kSternum; });
   if (sternum.empty()) miss("point_a", "no sternum in the mesh");
   else {
-    double zlo = 1e300, zhi = -1e300;
-    for (int v : sternum) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z()), zhi = std::max(zhi, P[static_cast<std::size_t>(v)].z());
+    const auto [zlo, zhi] = z_range(P, sternum);
     const double zmid = 0.5 * (zlo + zhi);
     // the centre of the sternum's cross-section at mid-height, and the node nearest to it
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -134,6 +164,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
   }
 
   // ribs
+  const RibVoxels voxels = tissue ? rib_voxels(*tissue) : RibVoxels{};
   json ribs = json::array();
   for (int side : {+1, -1})
     for (int k = 1; k <= 12; ++k) {
@@ -150,21 +181,9 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
       // the neck axis from the rib's voxels when the labels are given (1-2 mm sections resolve
       // it better than the mesh's nodes), else from its nodes
       std::vector<Eigen::Vector3d> pts, contacts;
-      if (tissue) {
-        const Grid& g = tissue->grid;
-        auto vertebra_at = [&](int i, int j, int kz) {
-          return i >= 0 && j >= 0 && kz >= 0 && i < g.size[0] && j < g.size[1] && kz < g.size[2] &&
-                 schema::is_vertebra(tissue->at(i, j, kz));
-        };
-        for (int kz = 0; kz < g.size[2]; ++kz)
-          for (int j = 0; j < g.size[1]; ++j)
-            for (int i = 0; i < g.size[0]; ++i)
-              if (tissue->at(i, j, kz) == label) {
-                pts.push_back(g.point(i, j, kz));
-                if (vertebra_at(i - 1, j, kz) || vertebra_at(i + 1, j, kz) || vertebra_at(i, j - 1, kz) || vertebra_at(i, j + 1, kz) ||
-                    vertebra_at(i, j, kz - 1) || vertebra_at(i, j, kz + 1))
-                  contacts.push_back(g.point(i, j, kz));
-              }
+      if (voxels.points.count(label)) {
+        pts = voxels.points.at(label);
+        if (voxels.contacts.count(label)) contacts = voxels.contacts.at(label);
       }
       const bool from_voxels = !pts.empty();
       if (!from_voxels)
@@ -221,8 +240,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
       miss(key, "no lung in the mesh");
       continue;
     }
-    double zlo = 1e300, zhi = -1e300;
-    for (int v : lung_nodes) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z()), zhi = std::max(zhi, P[static_cast<std::size_t>(v)].z());
+    const auto [zlo, zhi] = z_range(P, lung_nodes);
     const double zmid = 0.5 * (zlo + zhi);
     int hilum = -1;
     for (int v : surface.empty() ? lung_nodes : surface)
@@ -242,8 +260,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
 
   // sternal loading surface: outer triangles over the lower half of the sternum, facing forward
   if (!sternum.empty()) {
-    double zlo = 1e300, zhi = -1e300;
-    for (int v : sternum) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z()), zhi = std::max(zhi, P[static_cast<std::size_t>(v)].z());
+    const auto [zlo, zhi] = z_range(P, sternum);
     json tris = json::array();
     for (std::size_t f = 0; f < m.triangles.size(); ++f) {
       if (m.triangle_labels[f][1] != 0) continue;
@@ -263,8 +280,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
   const auto vert = ctx.nodes_of([](int l) { return schema::is_vertebra(static_cast<std::uint8_t>(l)); });
   if (vert.empty()) miss("fixed_vertebral", "no vertebra in the mesh");
   else {
-    double zlo = 1e300;
-    for (int v : vert) zlo = std::min(zlo, P[static_cast<std::size_t>(v)].z());
+    const double zlo = z_range(P, vert).first;
     std::vector<int> fixed;
     for (int v : vert)
       if (P[static_cast<std::size_t>(v)].z() <= zlo + 5) fixed.push_back(v);
