@@ -15,6 +15,7 @@
 #include "anatomy/fibres/body_axis.h"
 #include "anatomy/fibres/build_model.h"
 #include "anatomy/label_schema.h"
+#include "core/hash.h"
 #include "imaging/image_io.h"
 #include "io/vtk_mesh_io.h"
 #include "mechanics/elements/laplace_p1.h"
@@ -178,7 +179,8 @@ TEST_F(FibresPhantom, ExternalAndInternalCrossAtALargeAngle) {
   std::map<std::array<int, 4>, Eigen::Vector3d> mean;
   for (std::size_t t = 0; t < m.muscle.size(); ++t) {
     if (m.muscle[t] != Muscle::External && m.muscle[t] != Muscle::Internal) continue;
-    mean[{m.side[t], m.interspace[t], m.fragment[t], static_cast<int>(m.muscle[t])}] += m.fibre[t];
+    const std::array<int, 4> key{m.side[t], m.interspace[t], m.fragment[t], static_cast<int>(m.muscle[t])};
+    mean.try_emplace(key, Eigen::Vector3d::Zero()).first->second += m.fibre[t];  // Eigen does not zero by default
   }
   double sum = 0;
   int n = 0;
@@ -346,6 +348,11 @@ TEST(FibresStage, WritesTheModelLandmarksAndPicturesAndRefusesBadRules) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run(dir, "pneuma-fibres", {"--mesh", "mesh.vtu", "--model", "model.vtu", "--landmarks", "landmarks.json", "--pictures", "pictures", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // the same inputs give the same bytes (an unzeroed sum once made them vary run to run)
+  r = run(dir, "pneuma-fibres", {"--mesh", "mesh.vtu", "--model", "again.vtu", "--landmarks", "again.json", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(sha256_file(dir / "model.vtu"), sha256_file(dir / "again.vtu"));
+  EXPECT_EQ(sha256_file(dir / "landmarks.json"), sha256_file(dir / "again.json"));
   const std::string vtu = test::read_text(dir / "model.vtu");
   for (const char* array : {"\"fibre\"", "\"group\"", "\"interspace\"", "\"fragment\"", "\"gamma_external_intercostal\"", "\"gamma_diaphragm_costal\""})
     EXPECT_NE(vtu.find(array), std::string::npos) << array;

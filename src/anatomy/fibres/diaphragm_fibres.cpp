@@ -68,7 +68,8 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
     at_node.clear();
     for (std::size_t i = 0; i < elems.size(); ++i)
       if (done[i])
-        for (int v : tets[i]) at_node[v] += model.fibre[static_cast<std::size_t>(elems[i])];
+        for (int v : tets[i])  // Eigen vectors are not zeroed by default: start each sum at zero
+          at_node.try_emplace(v, Eigen::Vector3d::Zero()).first->second += model.fibre[static_cast<std::size_t>(elems[i])];
     for (std::size_t i = 0; i < elems.size(); ++i) {
       if (done[i]) continue;
       Eigen::Vector3d f = Eigen::Vector3d::Zero();
