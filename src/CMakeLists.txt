@@ -74,7 +74,7 @@ file(WRITE ${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h.in
 configure_file(${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h.in ${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/activation_thesis.yaml)
 add_library(pneuma_fibres STATIC
-  anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp
+  anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp anatomy/fibres/element_field_smoothing.cpp
   anatomy/fibres/intercostal_fibres.cpp anatomy/fibres/diaphragm_fibres.cpp anatomy/fibres/fragments.cpp
   anatomy/fibres/activation_rules.cpp anatomy/fibres/landmarks.cpp anatomy/fibres/build_model.cpp)
 target_link_libraries(pneuma_fibres PUBLIC pneuma_anatomy pneuma_io pneuma_mechanics)

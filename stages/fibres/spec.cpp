@@ -7,7 +7,7 @@ const StageSpec& fibres_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "fibres",
-      .version = "1",
+      .version = "2",
       .summary = "muscle identity, fibre directions, fragments, activation maps and landmarks on the mesh, from anatomy rules",
       .inputs =
           {

@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include <fmt/format.h>
+
 #include "anatomy/label_schema.h"
 #include "mechanics/elements/laplace_p1.h"
 
@@ -9,14 +11,20 @@ namespace pneuma::fibres {
 
 namespace {
 
-// What the diaphragm attaches to: ribs, cartilages, sternum (xiphoid), vertebrae, and the
-// chest wall's muscles between the ribs. Not soft tissue: the diaphragm also meets the
-// mediastinum next to the tendon, which is no attachment.
-bool attachment(int label) {
+// What each part of the diaphragm inserts on: the costal part on the ribs, their cartilages, the
+// xiphoid and the chest wall's muscles between the ribs; the crural (lumbar) part on the
+// vertebrae. Not soft tissue: the diaphragm also meets the mediastinum next to the tendon, which
+// is no attachment. Solving each part with its own insertion keeps the costal fibres off the
+// spine, which they would otherwise run to wherever the costal part borders the crura.
+bool costal_attachment(int label) {
   const auto d = schema::describe(static_cast<std::uint8_t>(label));
   using T = schema::Tissue;
-  return d && (d->tissue == T::Rib || d->tissue == T::CostalCartilage || d->tissue == T::Sternum || d->tissue == T::Vertebra ||
+  return d && (d->tissue == T::Rib || d->tissue == T::CostalCartilage || d->tissue == T::Sternum ||
                d->tissue == T::ExternalIntercostal || d->tissue == T::InternalIntercostal);
+}
+bool crural_attachment(int label) {
+  const auto d = schema::describe(static_cast<std::uint8_t>(label));
+  return d && d->tissue == schema::Tissue::Vertebra;
 }
 
 }  // namespace
@@ -34,8 +42,6 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
     model.notes.push_back("diaphragm: no muscular diaphragm in the mesh");
     return;
   }
-  std::map<int, double> fixed;
-  bool has_tendon = false, has_rim = false;
   // The insertion is the sheet's lower border on the chest wall and spine, where it meets both an
   // attachment tissue and the abdomen (or soft tissue): fixing every node that touches the chest
   // wall would also fix the zone of apposition's outer face, and turn the fibres across the sheet.
@@ -43,23 +49,34 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
     const auto d = schema::describe(static_cast<std::uint8_t>(l));
     return d && (d->tissue == schema::Tissue::Abdomen || d->tissue == schema::Tissue::SoftTissue);
   };
-  for (const auto& q : tets)
-    for (int v : q) {
-      const bool tendon = ctx.touches(v, [](int l) { return l == schema::kCentralTendon; });
-      const bool rim = ctx.touches(v, attachment) && ctx.touches(v, below);
-      if (tendon && !rim) fixed[v] = 0, has_tendon = true;
-      else if (rim && !tendon) fixed[v] = 1, has_rim = true;
-    }
-  if (!has_tendon || !has_rim) {
-    model.notes.push_back(has_tendon ? "diaphragm: no attachment to the chest wall found; fibres left out"
-                                     : "diaphragm: no central tendon found; fibres left out");
-    return;
-  }
-  const auto u = mechanics::solve_harmonic(m.points, tets, fixed);
   std::vector<char> done(elems.size(), 0);
-  for (std::size_t i = 0; i < elems.size(); ++i) {
-    const Eigen::Vector3d g = mechanics::harmonic_gradient(u, m.points, tets[i]);
-    if (g.norm() > 1e-9) model.fibre[static_cast<std::size_t>(elems[i])] = g.normalized(), done[i] = 1;
+  for (const Muscle part : {Muscle::DiaphragmCostal, Muscle::DiaphragmCrural}) {
+    const auto inserts_on = part == Muscle::DiaphragmCostal ? costal_attachment : crural_attachment;
+    const char* name = part == Muscle::DiaphragmCostal ? "costal" : "crural";
+    std::vector<std::size_t> in_part;
+    std::vector<std::array<int, 4>> part_tets;
+    for (std::size_t i = 0; i < elems.size(); ++i)
+      if (model.muscle[static_cast<std::size_t>(elems[i])] == part) in_part.push_back(i), part_tets.push_back(tets[i]);
+    if (in_part.empty()) continue;
+    std::map<int, double> fixed;
+    bool has_tendon = false, has_rim = false;
+    for (const auto& q : part_tets)
+      for (int v : q) {
+        const bool tendon = ctx.touches(v, [](int l) { return l == schema::kCentralTendon; });
+        const bool rim = ctx.touches(v, inserts_on) && ctx.touches(v, below);
+        if (tendon && !rim) fixed[v] = 0, has_tendon = true;
+        else if (rim && !tendon) fixed[v] = 1, has_rim = true;
+      }
+    if (!has_tendon || !has_rim) {
+      model.notes.push_back(fmt::format("diaphragm, {} part: no {} found; its fibres come from its neighbours or the fallback", name,
+                                        has_tendon ? "insertion" : "central tendon"));
+      continue;
+    }
+    const auto u = mechanics::solve_harmonic(m.points, part_tets, fixed);
+    for (std::size_t j = 0; j < in_part.size(); ++j) {
+      const Eigen::Vector3d g = mechanics::harmonic_gradient(u, m.points, part_tets[j]);
+      if (g.norm() > 1e-9) model.fibre[static_cast<std::size_t>(elems[in_part[j]])] = g.normalized(), done[in_part[j]] = 1;
+    }
   }
   // an element whose nodes are all fixed to one value (all on the tendon, or all on the rim)
   // has no gradient: it takes the mean fibre of the elements it shares a node with

@@ -27,6 +27,7 @@ struct FibreParams {
   double external_angle_deg = 55;     // fibre to rib, in the sheet: 50-60 deg (ANATOMY.md [E])
   double internal_angle_deg = 55;
   double parasternal_angle_deg = 55;
+  int smoothing_rounds = 2;           // node-mean rounds on the frame fields (element_field_smoothing.h)
   int fragments = 8;                  // thesis §2.2.3: 8 fragments of about 20 deg
   double line_offset_mm = 30;         // L2 ventral and L3 dorsal of L1 in plane Z
   double hilum_radius_mm = 15;        // airway-opening node set around the hilum

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 
+#include "meshing/mesh_topology.h"
+
 namespace pneuma::fibres {
 
-MeshContext::MeshContext(const meshing::TetMesh& m) : mesh(m), node_labels(m.points.size()), centroid(m.tets.size()), axis(body_axis(m)) {
+MeshContext::MeshContext(const meshing::TetMesh& m) : mesh(m), node_labels(m.points.size()), centroid(m.tets.size()), neighbours(meshing::face_neighbours(m)), axis(body_axis(m)) {
   for (std::size_t t = 0; t < m.tets.size(); ++t) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int v : m.tets[t]) {
