@@ -62,8 +62,10 @@ target_link_libraries(pneuma_meshing PUBLIC pneuma_core PRIVATE CGAL::CGAL CGAL:
 pneuma_warnings(pneuma_meshing)
 
 # VTK adapter for mesh files.
-# Mechanics: elements (P1 tetrahedron, harmonic fields); materials and solvers arrive with the solve stage.
-add_library(pneuma_mechanics STATIC mechanics/elements/p1_tetrahedron.cpp mechanics/elements/laplace_p1.cpp)
+# Mechanics: constitutive laws, elements (solid tetrahedra, mixed u-p, harmonic fields), assembly and solvers.
+add_library(pneuma_mechanics STATIC mechanics/elements/p1_tetrahedron.cpp mechanics/elements/laplace_p1.cpp
+  mechanics/materials/neo_hookean.cpp mechanics/materials/force_length.cpp mechanics/materials/hill_muscle.cpp
+  mechanics/materials/incompressibility.cpp mechanics/elements/solid_tetrahedron.cpp mechanics/elements/tissue_element.cpp)
 target_link_libraries(pneuma_mechanics PUBLIC pneuma_core)
 pneuma_warnings(pneuma_mechanics)
 

@@ -85,6 +85,10 @@ pneuma_test(test_verification
   LIBS pneuma_mechanics pneuma_meshing
   LABELS verification)
 target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)
+pneuma_test(test_mechanics
+  SOURCES unit/mechanics/materials_test.cpp unit/mechanics/tissue_element_test.cpp
+  LIBS pneuma_mechanics)
+target_include_directories(test_mechanics PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mesh_stage
   SOURCES pipeline/mesh_stage_test.cpp pipeline/mesh_phantom_test.cpp
   LIBS pneuma_imaging pneuma_completion pneuma_stage_catalog

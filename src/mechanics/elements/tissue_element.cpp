@@ -1,0 +1,68 @@
+#include "mechanics/elements/tissue_element.h"
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "mechanics/materials/incompressibility.h"
+
+namespace pneuma::mechanics {
+
+ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref, const ElementState& s, bool tangent) {
+  ElementResponse r;
+  const Eigen::Matrix3d F = deformation_gradient(ref, s.u);
+  const Eigen::Matrix3d C = F.transpose() * F;
+  r.J = F.determinant();
+  if (!(r.J > 0)) {  // an inverted element: no energy, the solver cuts back
+    r.energy = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  StressTangent m;
+  if (law.kind == LawKind::NeoHookean) {
+    m = neo_hookean(law.neo_hookean, C);
+  } else {
+    const MuscleState ms = hill_muscle(law.muscle, C, s.fibre, s.activation);
+    m = ms.response;
+    r.fibre_stretch = ms.fibre_stretch;
+    r.active_stress = ms.active_stress;
+  }
+  const double V = ref.volume;
+  Eigen::Matrix3d S = m.stress;
+  Mat6 CC = m.tangent;
+  r.energy = V * m.energy;
+  if (law.volumetric == Volumetric::Penalty) {
+    const double k = law.bulk_modulus;
+    const PressureResponse pr = pressure_response(C, -k * (r.J - 1));
+    S += pr.stress;
+    CC += pr.tangent + k * r.J * r.J * dyad(C.inverse(), C.inverse());
+    r.energy += V * 0.5 * k * (r.J - 1) * (r.J - 1);
+  } else if (law.volumetric == Volumetric::Mixed) {
+    const double pbar = s.p.mean();
+    const PressureResponse pr = pressure_response(C, pbar);
+    S += pr.stress;
+    CC += pr.tangent;
+    Mat4 M = Mat4::Constant(V / 20);
+    M.diagonal().array() = V / 10;
+    Mat4 L;
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) L(a, b) = ref.gradient[static_cast<std::size_t>(a)].dot(ref.gradient[static_cast<std::size_t>(b)]);
+    const double h = std::cbrt(6 * std::sqrt(2.0) * V);
+    const double tau = law.stabilisation * h * h / law.shear_modulus();
+    const double inv_kappa = std::isfinite(law.bulk_modulus) ? 1 / law.bulk_modulus : 0;
+    r.k_pp = -inv_kappa * M - tau * V * L;
+    r.force_p = Vec4::Constant(V * pr.constraint / 4) + r.k_pp * s.p;
+    r.energy += V * pbar * pr.constraint + 0.5 * s.p.dot(r.k_pp * s.p);
+    if (tangent) {
+      const Eigen::Matrix<double, 6, 12> B = strain_displacement(ref, F);
+      const Vec12 col = V / 4 * B.transpose() * to_voigt(pr.stress_by_p);
+      for (int b = 0; b < 4; ++b) r.k_up.col(b) = col;
+    }
+  }
+  const Eigen::Matrix<double, 6, 12> B = strain_displacement(ref, F);
+  add_internal_force(ref, B, S, r.force_u);
+  if (tangent) add_stiffness(ref, B, S, CC, r.k_uu);
+  r.cauchy = F * S * F.transpose() / r.J;
+  return r;
+}
+
+}  // namespace pneuma::mechanics

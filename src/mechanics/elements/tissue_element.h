@@ -1,0 +1,62 @@
+#pragma once
+// One tetrahedron of tissue: its constitutive law, how incompressibility is treated, and the
+// element's energy, forces and tangent blocks for the Newton solver.
+//
+// Incompressible tissues (muscle) use equal-order P1 displacement / P1 pressure with
+// Brezzi-Pitkaranta pressure stabilisation (docs/solve.md says why, from the Cook's membrane
+// test). The element potential is
+//   Pi_e(u, p) = V [W(C) - pbar (J - 1)] - p^T M p / (2 kappa) - tau V p^T L p / 2
+// with pbar the element mean pressure, M the P1 mass matrix, L_ab = g_a . g_b and
+// tau = beta h^2 / mu (h: edge of the regular tetrahedron of the element's volume, mu: the
+// tissue's initial shear modulus). The Penalty option (displacement only,
+// W += kappa/2 (J - 1)^2) exists to show what the mixed element avoids: volumetric locking.
+#include <array>
+#include <limits>
+
+#include "mechanics/elements/p1_tetrahedron.h"
+#include "mechanics/elements/solid_tetrahedron.h"
+#include "mechanics/materials/hill_muscle.h"
+#include "mechanics/materials/neo_hookean.h"
+
+namespace pneuma::mechanics {
+
+enum class LawKind { NeoHookean, Muscle };
+enum class Volumetric { Compressible, Mixed, Penalty };
+
+struct ElementLaw {
+  LawKind kind = LawKind::NeoHookean;
+  NeoHookeanParams neo_hookean;
+  HillMuscleParams muscle;
+  Volumetric volumetric = Volumetric::Compressible;
+  double bulk_modulus = std::numeric_limits<double>::infinity();  // kappa, MPa: Mixed (infinite: J = 1) or Penalty
+  double stabilisation = 0.1;                                      // beta, dimensionless (Mixed)
+  bool has_pressure() const { return volumetric == Volumetric::Mixed; }
+  double shear_modulus() const { return kind == LawKind::Muscle ? initial_shear_modulus(muscle) : neo_hookean.mu; }
+};
+
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+using Mat4 = Eigen::Matrix<double, 4, 4>;
+
+struct ElementState {
+  NodalDisplacements u{};
+  Vec4 p = Vec4::Zero();        // nodal pressures (Mixed only)
+  Eigen::Vector3d fibre = Eigen::Vector3d::UnitX();  // reference fibre direction (Muscle)
+  double activation = 0;        // alpha(t) * gamma (Muscle)
+};
+
+struct ElementResponse {
+  double energy = 0;  // Pi_e, N mm
+  Vec12 force_u = Vec12::Zero();
+  Vec4 force_p = Vec4::Zero();
+  Mat12 k_uu = Mat12::Zero();
+  Eigen::Matrix<double, 12, 4> k_up = Eigen::Matrix<double, 12, 4>::Zero();
+  Mat4 k_pp = Mat4::Zero();
+  double J = 1;
+  double fibre_stretch = 1;
+  double active_stress = 0;
+  Eigen::Matrix3d cauchy = Eigen::Matrix3d::Zero();
+};
+
+ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref, const ElementState& state, bool tangent);
+
+}  // namespace pneuma::mechanics

@@ -1,0 +1,151 @@
+// Every constitutive law: stress = derivative of the energy and tangent = derivative of the
+// stress (finite differences), the closed forms it must reduce to, and parameter checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "core/error.h"
+#include "fd_support.h"
+#include "mechanics/materials/force_length.h"
+#include "mechanics/materials/hill_muscle.h"
+#include "mechanics/materials/incompressibility.h"
+#include "mechanics/materials/neo_hookean.h"
+
+using namespace pneuma;
+using namespace pneuma::mechanics;
+
+namespace {
+// Finite differences of these smooth energies agree to ~1e-8 with h = 1e-6; 1e-6 leaves room
+// for round-off and flags any wrong term (which shows up at 1e-2 or more).
+constexpr double kFdTol = 1e-6;
+}  // namespace
+
+TEST(NeoHookean, StressAndTangentAreTheDerivatives) {
+  const NeoHookeanParams p{569.23, 853.85};  // bone
+  for (double scale : {0.0, 0.5, 1.0, 2.0}) {
+    const Eigen::Matrix3d F = test::sample_deformation(scale);
+    const auto [es, ec] = test::material_fd_errors([&](const Eigen::Matrix3d& C) { return neo_hookean(p, C); }, F.transpose() * F);
+    EXPECT_LT(es, kFdTol) << "scale " << scale;
+    EXPECT_LT(ec, kFdTol) << "scale " << scale;
+  }
+}
+
+TEST(NeoHookean, IsLinearElasticAtSmallStrain) {
+  const NeoHookeanParams p{65.38, 98.08};  // cartilage
+  const auto r = neo_hookean(p, Eigen::Matrix3d::Identity());
+  EXPECT_NEAR(r.stress.norm(), 0, 1e-12);
+  EXPECT_NEAR(r.energy, 0, 1e-12);
+  // Voigt tangent of Hooke's law: lambda + 2 mu on the diagonal, lambda off it, mu on shears
+  EXPECT_NEAR(r.tangent(0, 0), p.lambda + 2 * p.mu, 1e-9);
+  EXPECT_NEAR(r.tangent(0, 1), p.lambda, 1e-9);
+  EXPECT_NEAR(r.tangent(3, 3), p.mu, 1e-9);
+  EXPECT_NEAR(r.tangent(3, 0), 0, 1e-12);
+}
+
+TEST(NeoHookean, RejectsBadParameters) {
+  EXPECT_THROW(check(NeoHookeanParams{-1, 1}, "materials.bone"), Error);
+  EXPECT_THROW(check(NeoHookeanParams{1, std::nan("")}, "materials.bone"), Error);
+  EXPECT_NO_THROW(check(NeoHookeanParams{1, 0}, "materials.bone"));
+}
+
+TEST(ForceLength, TablesMatchTheThesisEquations) {
+  const auto& ic = force_length(ForceLengthTable::Intercostal);
+  const auto& dia = force_length(ForceLengthTable::Diaphragm);
+  EXPECT_NEAR(ic.value(1.0), 1.0, 1e-12);        // eq. 2.9: -2.30 + 3.30
+  EXPECT_NEAR(ic.value(0.95), 3.10 * 0.95 - 2.10, 1e-12);
+  EXPECT_NEAR(ic.value(1.15), -3.20 * 1.15 + 4.29, 1e-12);
+  EXPECT_EQ(ic.value(1.25), 0.0);
+  EXPECT_EQ(ic.value(0.55), 0.0);
+  EXPECT_NEAR(dia.value(1.0), 1.0, 1e-12);       // eq. 2.10: -0.55 + 1.55
+  EXPECT_NEAR(dia.value(0.65), 1.80 * 0.65 - 0.80, 1e-12);
+  // the integral is the antiderivative: compare with a fine midpoint sum
+  for (double l : {0.62, 0.83, 1.0, 1.07, 1.19, 1.3}) {
+    double sum = 0;
+    const int n = 200000;
+    const double a = std::min(1.0, l), b = std::max(1.0, l);
+    for (int i = 0; i < n; ++i) sum += ic.value(a + (i + 0.5) * (b - a) / n) * (b - a) / n;
+    EXPECT_NEAR(ic.integral(l), l >= 1 ? sum : -sum, 1e-6) << l;
+  }
+}
+
+TEST(ForceLength, PassiveFibreIntegralAndSlope) {
+  const PassiveFibreParams p;
+  for (double l : {1.05, 1.2, 1.4}) {
+    const double h = 1e-6;
+    EXPECT_NEAR((passive_stress_integral(p, l + h) - passive_stress_integral(p, l - h)) / (2 * h), passive_stress(p, l), 1e-9 * (1 + passive_stress(p, l)));
+    EXPECT_NEAR((passive_stress(p, l + h) - passive_stress(p, l - h)) / (2 * h), passive_stress_slope(p, l), 1e-6 * (1 + passive_stress_slope(p, l)));
+  }
+  EXPECT_EQ(passive_stress(p, 0.9), 0.0);
+  // 0.5 % of T0 = 0.3 MPa at 10 % stretch (see PassiveFibreParams)
+  EXPECT_NEAR(passive_stress(p, 1.1) / 0.3, 0.00548, 1e-5);
+}
+
+TEST(HillMuscle, StressAndTangentAreTheDerivatives) {
+  HillMuscleParams p;
+  const Eigen::Vector3d N = Eigen::Vector3d(1, 0.4, -0.3).normalized();
+  for (auto table : {ForceLengthTable::Intercostal, ForceLengthTable::Diaphragm})
+    for (double activation : {0.0, 0.5, 1.0})
+      for (double scale : {0.0, 0.3, 0.7, 1.2}) {
+        p.table = table;
+        const Eigen::Matrix3d F = test::sample_deformation(scale);
+        const Eigen::Matrix3d C = F.transpose() * F;
+        const double lf = hill_muscle(p, C, N, activation).fibre_stretch;
+        // stay off the kinks of the piecewise linear f_CE, where the derivative jumps
+        const double off = std::abs(lf * 10 - std::round(lf * 10));
+        if (off < 0.01) continue;
+        const auto [es, ec] = test::material_fd_errors(
+            [&](const Eigen::Matrix3d& c) { return hill_muscle(p, c, N, activation).response; }, C);
+        EXPECT_LT(es, kFdTol) << "lf " << lf << " activation " << activation;
+        EXPECT_LT(ec, kFdTol) << "lf " << lf << " activation " << activation;
+      }
+}
+
+TEST(HillMuscle, ReducesToEquation216AtUnitJacobian) {
+  // eq. 2.16 (without -p C^-1) for an isochoric deformation: stretch along the fibre
+  HillMuscleParams p;
+  const Eigen::Vector3d N = Eigen::Vector3d::UnitX();
+  const double l = 1.05, act = 0.7;
+  const Eigen::Matrix3d C = Eigen::Vector3d(l * l, 1 / l, 1 / l).asDiagonal();
+  const auto r = hill_muscle(p, C, N, act);
+  const double I1 = C.trace();
+  const Eigen::Matrix3d Ci = C.inverse();
+  const Eigen::Matrix3d expected =
+      p.b * p.c * std::exp(p.b * (I1 - 3)) * (2 * Eigen::Matrix3d::Identity() - 2.0 / 3 * I1 * Ci) +
+      (passive_stress(p.passive, l) + p.T0 * force_length(p.table).value(l) * act) * (N * N.transpose() / l - l / 3 * Ci);
+  EXPECT_LT((r.response.stress - expected).norm(), 1e-12);
+  EXPECT_NEAR(r.fibre_stretch, l, 1e-12);
+  EXPECT_NEAR(r.active_stress, p.T0 * act * force_length(p.table).value(l), 1e-12);
+}
+
+TEST(HillMuscle, RejectsBadParameters) {
+  HillMuscleParams p;
+  p.T0 = -0.3;
+  EXPECT_THROW(check(p, "materials.muscle"), Error);
+  p = HillMuscleParams{};
+  p.c = std::nan("");
+  EXPECT_THROW(check(p, "materials.muscle"), Error);
+}
+
+TEST(Incompressibility, PressureStressAndTangentAreTheDerivatives) {
+  // S_vol = 2 d(-p (J - 1))/dC at fixed p
+  const double p = 0.37;
+  struct Law {
+    double p;
+    StressTangent operator()(const Eigen::Matrix3d& C) const {
+      const PressureResponse r = pressure_response(C, p);
+      return {-p * (std::sqrt(C.determinant()) - 1), r.stress, r.tangent};
+    }
+  };
+  for (double scale : {0.0, 0.6, 1.5}) {
+    const Eigen::Matrix3d F = test::sample_deformation(scale);
+    const auto [es, ec] = test::material_fd_errors(Law{p}, F.transpose() * F);
+    EXPECT_LT(es, kFdTol);
+    EXPECT_LT(ec, kFdTol);
+  }
+  const Eigen::Matrix3d F = test::sample_deformation(1.0);
+  const Eigen::Matrix3d C = F.transpose() * F;
+  const double h = 1e-6;
+  EXPECT_LT(((pressure_response(C, p + h).stress - pressure_response(C, p - h).stress) / (2 * h) - pressure_response(C, p).stress_by_p).norm(), 1e-8);
+}
