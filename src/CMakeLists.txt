@@ -65,8 +65,10 @@ pneuma_warnings(pneuma_meshing)
 # Mechanics: constitutive laws, elements (solid tetrahedra, mixed u-p, harmonic fields), assembly and solvers.
 add_library(pneuma_mechanics STATIC mechanics/elements/p1_tetrahedron.cpp mechanics/elements/laplace_p1.cpp
   mechanics/materials/neo_hookean.cpp mechanics/materials/force_length.cpp mechanics/materials/hill_muscle.cpp
-  mechanics/materials/incompressibility.cpp mechanics/elements/solid_tetrahedron.cpp mechanics/elements/tissue_element.cpp)
-target_link_libraries(pneuma_mechanics PUBLIC pneuma_core)
+  mechanics/materials/incompressibility.cpp mechanics/elements/solid_tetrahedron.cpp mechanics/elements/tissue_element.cpp
+  mechanics/physics/curve.cpp mechanics/assembly/mechanics_problem.cpp
+  mechanics/solver/linear_solver.cpp mechanics/solver/newton.cpp mechanics/solver/time_stepper.cpp)
+target_link_libraries(pneuma_mechanics PUBLIC pneuma_core PRIVATE pneuma_suitesparse fmt::fmt)
 pneuma_warnings(pneuma_mechanics)
 
 # Fibre rules: muscle identity, harmonic frames, fibres, fragments, activation maps, landmarks.

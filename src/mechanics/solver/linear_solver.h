@@ -1,0 +1,42 @@
+#pragma once
+// The linear solver behind Newton's method, through one interface. SuiteSparse back ends:
+//   cholmod  supernodal Cholesky (CHOLMOD) for symmetric positive definite tangents
+//            (compressible solids under dead loads);
+//   umfpack  multifrontal LU (UMFPACK) for the rest: the mixed (u, p) tangent is symmetric
+//            but indefinite, and follower pressure makes it non-symmetric.
+// The symbolic analysis (ordering, elimination tree) is done on the first factorisation and
+// reused while the pattern stays the same, which it does for a whole solve.
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace pneuma::mechanics {
+
+enum class LinearSolverKind { Automatic, Cholmod, Umfpack };
+
+struct LinearSolverTimes {
+  double analyse_s = 0, factorise_s = 0, solve_s = 0;
+  int factorisations = 0;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  // false if the matrix is singular or (cholmod) not positive definite
+  virtual bool factorise(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& K) = 0;
+  virtual Eigen::VectorXd solve(const Eigen::VectorXd& rhs) = 0;
+  virtual std::string name() const = 0;
+  const LinearSolverTimes& times() const { return times_; }
+
+ protected:
+  LinearSolverTimes times_;
+};
+
+// Automatic: cholmod when `spd` holds, umfpack otherwise.
+std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, bool spd);
+
+LinearSolverKind parse_linear_solver(const std::string& name, const std::string& where);
+
+}  // namespace pneuma::mechanics

@@ -1,0 +1,120 @@
+#include "mechanics/solver/newton.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+namespace pneuma::mechanics {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double displacement_norm(const MechanicsProblem& pb, const Eigen::VectorXd& x) {
+  double s = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (pb.is_displacement()[static_cast<std::size_t>(i)]) s += x(i) * x(i);
+  return std::sqrt(s);
+}
+}  // namespace
+
+NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double t, LinearSolver& solver, const NewtonSettings& cfg,
+                          NewtonTimes& times, const std::function<void(const NewtonIteration&)>& on_iteration) {
+  NewtonResult result;
+  const int n = pb.unknowns();
+  Eigen::VectorXd R(n), R_trial(n);
+  SparseMatrix K;
+  // the pressure tolerance's volume: the mixed elements' total over the pressure nodes
+  double mixed_volume = 0;
+  {
+    const auto& m = pb.model();
+    for (std::size_t e = 0; e < m.tets.size(); ++e)
+      if (m.laws[static_cast<std::size_t>(m.law_of[e])].has_pressure()) {
+        const auto& q = m.tets[e];
+        const Eigen::Vector3d a = m.points[static_cast<std::size_t>(q[1])] - m.points[static_cast<std::size_t>(q[0])];
+        const Eigen::Vector3d b = m.points[static_cast<std::size_t>(q[2])] - m.points[static_cast<std::size_t>(q[0])];
+        const Eigen::Vector3d c = m.points[static_cast<std::size_t>(q[3])] - m.points[static_cast<std::size_t>(q[0])];
+        mixed_volume += a.dot(b.cross(c)) / 6;
+      }
+  }
+  const double p_tol = pb.has_pressure() ? cfg.volume_tol * mixed_volume / std::sqrt(static_cast<double>(pb.pressure_nodes())) : 0;
+  const MechanicsState start = s;
+  double r0 = 0, e0 = 0;
+  for (int it = 1; it <= cfg.max_iterations; ++it) {
+    auto t0 = Clock::now();
+    const AssemblyReport rep = pb.assemble(s, t, R, &K);
+    times.assembly_s += since(t0);
+    if (!rep.valid) {
+      result.failure = fmt::format("element {} inverted or gave a non-finite value", rep.first_bad_element);
+      result.bad_element = rep.first_bad_element;
+      return result;
+    }
+    if (it == 1) r0 = rep.residual_u_norm;
+    if (!solver.factorise(K)) {
+      result.failure = fmt::format("the tangent matrix could not be factorised ({}): a mechanism (too few supports?) or an unstable material state", solver.name());
+      return result;
+    }
+    Eigen::VectorXd dx = solver.solve(-R);
+    if (!dx.allFinite()) {
+      result.failure = "the linear solve gave non-finite values";
+      return result;
+    }
+    const double g0 = dx.dot(R);  // < 0 for a descent direction
+    if (it == 1) e0 = std::max(std::abs(g0), 1e-300);
+    // line search
+    double step = 1;
+    AssemblyReport trial;
+    for (int ls = 0;; ++ls) {
+      MechanicsState x = s;
+      pb.apply(x, dx, step);
+      t0 = Clock::now();
+      trial = pb.assemble(x, t, R_trial, nullptr);
+      times.assembly_s += since(t0);
+      if (!trial.valid) {
+        if (step <= cfg.min_step) break;
+        step = std::max(cfg.min_step, step / 2);
+        continue;
+      }
+      const double g = dx.dot(R_trial);
+      if (!cfg.line_search || ls >= cfg.line_search_max || std::abs(g) <= cfg.line_search_ratio * std::abs(g0) || step <= cfg.min_step) break;
+      // secant on g(s) = dx . R(s): zero of the line through (0, g0) and (step, g)
+      const double next = g0 * step / (g0 - g);
+      step = std::clamp(std::isfinite(next) && next > 0 ? next : step / 2, cfg.min_step, 1.0);
+    }
+    if (!trial.valid) {
+      result.failure = fmt::format("element {} inverts along the Newton direction, even at step {}", trial.first_bad_element, cfg.min_step);
+      result.bad_element = trial.first_bad_element;
+      return result;
+    }
+    pb.apply(s, dx, step);
+    NewtonIteration rec;
+    rec.iteration = it;
+    rec.residual_u = trial.residual_u_norm;
+    rec.residual_p = trial.residual_p_norm;
+    rec.increment = step * displacement_norm(pb, dx);
+    rec.energy = std::abs(step * dx.dot(R_trial));
+    rec.step = step;
+    result.iterations.push_back(rec);
+    if (on_iteration) on_iteration(rec);
+    const double u_step = (s.u - start.u).norm();
+    const bool residual_ok = rec.residual_u <= std::max(cfg.residual_tol * r0, cfg.force_floor) && rec.residual_p <= std::max(p_tol, 1e-300);
+    const bool increment_ok = rec.increment <= std::max(cfg.increment_tol * u_step, cfg.displacement_floor);
+    const bool energy_ok = rec.energy <= cfg.energy_tol * e0;
+    if (residual_ok && (increment_ok || energy_ok)) {
+      result.converged = true;
+      return result;
+    }
+    if (!std::isfinite(rec.residual_u) || rec.residual_u > 1e12 * std::max(r0, cfg.force_floor)) {
+      result.failure = "the residual diverged";
+      return result;
+    }
+  }
+  result.failure = fmt::format("no convergence in {} iterations (last force residual {:.3g} N, first {:.3g} N)", cfg.max_iterations,
+                               result.iterations.empty() ? 0.0 : result.iterations.back().residual_u, r0);
+  return result;
+}
+
+}  // namespace pneuma::mechanics

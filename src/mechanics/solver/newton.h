@@ -1,0 +1,54 @@
+#pragma once
+// Newton-Raphson with line search for one load/time step of a MechanicsProblem.
+// Converged when all three hold (Bathe's three norms, as FEBio uses them):
+//   residual:  |R_u| <= max(residual_tol * |R_u| at the first iteration, force_floor)
+//              and |R_p| <= volume_tol * (volume of the mixed elements) / sqrt(pressure nodes)
+//   increment: |du| <= increment_tol * |u step so far|  (or below displacement_floor)
+//   energy:    |dx . R| <= energy_tol * |dx . R| at the first iteration
+// Line search (Bonet & Wood): along dx, the step s in [min_step, 1] where dx . R(s) has fallen
+// to line_search_ratio of dx . R(0), by secant updates; also halves the step while an element
+// inverts.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mechanics/assembly/mechanics_problem.h"
+#include "mechanics/solver/linear_solver.h"
+
+namespace pneuma::mechanics {
+
+struct NewtonSettings {
+  int max_iterations = 25;
+  double residual_tol = 1e-6;
+  double force_floor = 1e-10;       // N: a step with (almost) no load change still converges
+  double volume_tol = 1e-8;         // relative to the mixed volume
+  double increment_tol = 1e-6;
+  double displacement_floor = 1e-9; // mm
+  double energy_tol = 1e-10;
+  bool line_search = true;
+  int line_search_max = 5;
+  double line_search_ratio = 0.8;
+  double min_step = 0.1;
+};
+
+struct NewtonIteration {
+  int iteration = 0;
+  double residual_u = 0, residual_p = 0, increment = 0, energy = 0, step = 1;
+};
+
+struct NewtonTimes {
+  double assembly_s = 0;
+};
+
+struct NewtonResult {
+  bool converged = false;
+  std::string failure;  // why not, when not
+  int bad_element = -1;
+  std::vector<NewtonIteration> iterations;
+};
+
+NewtonResult newton_solve(const MechanicsProblem& problem, MechanicsState& state, double time, LinearSolver& solver,
+                          const NewtonSettings& settings, NewtonTimes& times,
+                          const std::function<void(const NewtonIteration&)>& on_iteration = {});
+
+}  // namespace pneuma::mechanics

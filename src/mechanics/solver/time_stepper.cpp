@@ -1,0 +1,57 @@
+#include "mechanics/solver/time_stepper.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace pneuma::mechanics {
+
+SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, LinearSolver& solver, const TimeSettings& cfg,
+                        const NewtonSettings& newton, const StepCallbacks& cb) {
+  SolveRun run;
+  std::vector<double> stops = cfg.output_times;
+  stops.push_back(cfg.end_time);
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::remove_if(stops.begin(), stops.end(), [&](double x) { return !(x > 0) || x > cfg.end_time; }), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+  double t = 0, dt = std::min(cfg.initial_step, cfg.max_step);
+  std::size_t next_stop = 0;
+  int step = 0, cutbacks = 0;
+  const double eps = 1e-12 * std::max(1.0, cfg.end_time);
+  while (next_stop < stops.size()) {
+    const double target = stops[next_stop];
+    const double h = std::min(dt, target - t);
+    const bool hits_stop = h >= target - t - eps;
+    MechanicsState trial = state;
+    const NewtonResult nr = newton_solve(pb, trial, t + h, solver, newton, run.newton_times, [&](const NewtonIteration& it) {
+      if (cb.iteration) cb.iteration(t + h, h, it);
+    });
+    if (!nr.converged) {
+      ++cutbacks;
+      if (cb.cutback) cb.cutback(t + h, h, nr.failure);
+      if (cutbacks > cfg.max_cutbacks || h / 2 < cfg.min_step) {
+        run.failure = fmt::format("gave up at t = {:.6g} s (step {:.3g} s) after {} cut-backs in a row: {}", t + h, h, cutbacks - 1, nr.failure);
+        if (nr.bad_element >= 0) run.failure += fmt::format(" [element {}]", nr.bad_element);
+        run.last_converged_time = t;
+        return run;
+      }
+      dt = h / 2;
+      continue;
+    }
+    state = std::move(trial);
+    t = hits_stop ? target : t + h;
+    StepRecord rec{++step, t, h, static_cast<int>(nr.iterations.size()), cutbacks, nr.iterations};
+    run.steps.push_back(rec);
+    run.last_converged_time = t;
+    if (hits_stop) ++next_stop;
+    if (cb.converged) cb.converged(rec, state, hits_stop);
+    cutbacks = 0;
+    if (rec.iterations <= cfg.easy_iterations) dt = std::min(cfg.max_step, std::max(dt, h) * cfg.growth);
+    else dt = std::max(dt, h);
+  }
+  run.completed = true;
+  return run;
+}
+
+}  // namespace pneuma::mechanics

@@ -1,0 +1,192 @@
+// The nonlinear mechanics core against closed-form solutions: homogeneous uniaxial tension of
+// a compressible neo-Hookean block and of an incompressible Hill-type muscle block (matrix,
+// passive and active fibre) under follower traction, isometric contraction, and Newton's
+// quadratic convergence with the consistent tangent. Cook's membrane (locking) is in
+// cooks_membrane_test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "mechanics/assembly/mechanics_problem.h"
+#include "mechanics/materials/force_length.h"
+#include "mechanics/solver/time_stepper.h"
+#include "structured_mesh.h"
+
+using namespace pneuma;
+using namespace pneuma::mechanics;
+
+namespace {
+
+// Symmetry supports on the three planes through the origin; the x = L face loaded.
+FeModel block_model(const test::StructuredMesh& mesh, const ElementLaw& law) {
+  FeModel m;
+  m.points = mesh.points;
+  m.tets = mesh.tets;
+  m.laws = {law};
+  m.law_names = {"block"};
+  m.law_of.assign(mesh.tets.size(), 0);
+  for (int axis = 0; axis < 3; ++axis) {
+    FixedSupport s;
+    s.name = "symmetry_" + std::to_string(axis);
+    s.nodes = mesh.nodes_on(axis, 0);
+    s.components = {axis == 0, axis == 1, axis == 2};
+    m.supports.push_back(s);
+  }
+  return m;
+}
+
+SolveRun solve(const MechanicsProblem& pb, MechanicsState& s, double steps) {
+  auto solver = make_linear_solver(LinearSolverKind::Automatic, pb.symmetric() && !pb.has_pressure());
+  TimeSettings time;
+  time.end_time = 1;
+  time.initial_step = 1 / steps;
+  time.max_step = 1 / steps;
+  NewtonSettings newton;
+  newton.residual_tol = 1e-10;
+  return run_time_steps(pb, s, *solver, time, newton, {});
+}
+
+double max_abs_u(const MechanicsState& s) { return s.u.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+// Compressible neo-Hookean: sigma_11 from the stretch, lateral stretch from S_22 = 0.
+TEST(MechanicsVerification, NeoHookeanUniaxialTensionUnderFollowerTraction) {
+  const double L = 10, mu = 5.18, lambda = 10.05;  // tendon
+  const auto mesh = test::box_mesh(3, Eigen::Vector3d(L, L, L));
+  ElementLaw law;
+  law.neo_hookean = {mu, lambda};
+  FeModel m = block_model(mesh, law);
+  const double sigma = 3.0;  // MPa, Cauchy, on the deformed face
+  m.pressures.push_back({"pull", mesh.faces_on(0, 1), -sigma, Curve::ramp(0, 1, 0, 1)});
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  const SolveRun run = solve(pb, s, 4);
+  ASSERT_TRUE(run.completed) << run.failure;
+  const int corner = mesh.node(3, 3, 3);
+  const double l1 = 1 + s.u(3 * corner) / L, l2 = 1 + s.u(3 * corner + 1) / L;
+  EXPECT_NEAR(l2, 1 + s.u(3 * corner + 2) / L, 1e-10);
+  // closed form: S = mu (I - C^-1) + lambda ln J C^-1 with C = diag(l1^2, l2^2, l2^2)
+  const double J = l1 * l2 * l2;
+  const double S22 = mu * (1 - 1 / (l2 * l2)) + lambda * std::log(J) / (l2 * l2);
+  const double S11 = mu * (1 - 1 / (l1 * l1)) + lambda * std::log(J) / (l1 * l1);
+  EXPECT_NEAR(S22, 0, 1e-8 * mu);
+  EXPECT_NEAR(l1 * l1 * S11 / J, sigma, 1e-8 * sigma);
+  EXPECT_GT(l1, 1.2);  // a finite strain, not the linear regime
+}
+
+// Incompressible Hill muscle stretched along its fibres (mixed u-p, J = 1 exactly):
+//   p = 2 W1 (1/l - I1/3) - W' l / 3,  S11 = 2 W1 (1 - I1/(3 l^2)) + 2 W'/(3 l) - p / l^2,  sigma = l^2 S11
+// with W1 = b c exp(b (I1 - 3)), I1 = l^2 + 2/l, W' = T_PE(l) + T0 a f_CE(l).
+TEST(MechanicsVerification, IncompressibleMuscleUniaxialAlongTheFibre) {
+  for (double activation : {0.0, 0.5}) {
+    const double L = 8;
+    const auto mesh = test::box_mesh(3, Eigen::Vector3d(L, L, L));
+    ElementLaw law;
+    law.kind = LawKind::Muscle;
+    law.volumetric = Volumetric::Mixed;
+    FeModel m = block_model(mesh, law);
+    m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitX());
+    // the traction first (t = 0 to 0.5), then the activation (0.5 to 1): activated against no
+    // load, a free muscle would shorten to the end of f_CE's range
+    m.activation_groups = {{"muscle", Curve::ramp(0.5, 1, 0, 1)}};
+    m.activation_group_of.assign(mesh.tets.size(), 0);
+    m.gamma.assign(mesh.tets.size(), activation);
+    const double sigma = 0.12;  // MPa
+    m.pressures.push_back({"pull", mesh.faces_on(0, 1), -sigma, Curve::ramp(0, 0.5, 0, 1)});
+    MechanicsProblem pb(std::move(m));
+    MechanicsState s = pb.initial_state();
+    const SolveRun run = solve(pb, s, 10);
+    ASSERT_TRUE(run.completed) << run.failure << " (activation " << activation << ")";
+    const int corner = mesh.node(3, 3, 3);
+    const double l = 1 + s.u(3 * corner) / L, l2 = 1 + s.u(3 * corner + 1) / L;
+    EXPECT_NEAR(l * l2 * l2, 1, 1e-9) << "incompressible";
+    const HillMuscleParams p;
+    const double I1 = l * l + 2 / l;
+    const double W1 = p.b * p.c * std::exp(p.b * (I1 - 3));
+    const double Wl = passive_stress(p.passive, l) + p.T0 * activation * force_length(p.table).value(l);
+    const double pressure = 2 * W1 * (1 / l - I1 / 3) - Wl * l / 3;
+    const double S11 = 2 * W1 * (1 - I1 / (3 * l * l)) + 2 * Wl / (3 * l) - pressure / (l * l);
+    EXPECT_NEAR(l * l * S11, sigma, 1e-7 * sigma) << "activation " << activation << ", stretch " << l;
+    for (Eigen::Index i = 0; i < s.p.size(); ++i) ASSERT_NEAR(s.p(i), pressure, 1e-7 * std::abs(pressure) + 1e-12);
+    EXPECT_GT(l, 1.05) << "activation " << activation;
+  }
+}
+
+// Isometric contraction: both ends held, the fibre cannot shorten; the supports carry
+// T0 f_CE(1) alpha gamma times the cross-section (eq. 2.8 at lf = 1), the block stays undeformed.
+TEST(MechanicsVerification, IsometricContractionForce) {
+  const double L = 6;
+  const auto mesh = test::box_mesh(2, Eigen::Vector3d(L, L, L));
+  ElementLaw law;
+  law.kind = LawKind::Muscle;
+  law.volumetric = Volumetric::Mixed;
+  FeModel m;
+  m.points = mesh.points;
+  m.tets = mesh.tets;
+  m.laws = {law};
+  m.law_of.assign(mesh.tets.size(), 0);
+  m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
+  m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
+  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitX());
+  m.activation_groups = {{"muscle", Curve::ramp(0, 1, 0, 1)}};
+  m.activation_group_of.assign(mesh.tets.size(), 0);
+  const double gamma = 0.5;
+  m.gamma.assign(mesh.tets.size(), gamma);
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  const SolveRun run = solve(pb, s, 2);
+  ASSERT_TRUE(run.completed) << run.failure;
+  EXPECT_LT(max_abs_u(s), 1e-9);
+  const Eigen::Vector3d r = pb.support_reaction(s, 1, "right");
+  const double expected = HillMuscleParams{}.T0 * gamma * L * L;  // f_CE(1) = 1
+  EXPECT_NEAR(r.x(), expected, 1e-8 * expected) << "the right support holds the contracting block: it pulls the body towards +x";
+  EXPECT_NEAR(r.y(), 0, 1e-9);
+}
+
+// With the consistent tangent Newton's method converges quadratically: the force residual at
+// least squares (up to a constant) from one iteration to the next once close.
+TEST(MechanicsVerification, NewtonConvergesQuadratically) {
+  // both ends clamped, fibres oblique, activated and pulled sideways: a non-homogeneous state
+  // that exercises every term of the tangent (matrix, active fibre, pressure, follower load)
+  const auto mesh = test::box_mesh(3, Eigen::Vector3d(10, 10, 10));
+  ElementLaw law;
+  law.kind = LawKind::Muscle;
+  law.volumetric = Volumetric::Mixed;
+  FeModel m;
+  m.points = mesh.points;
+  m.tets = mesh.tets;
+  m.laws = {law};
+  m.law_of.assign(mesh.tets.size(), 0);
+  m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
+  m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
+  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d(1, 1, 0).normalized());
+  m.activation_groups = {{"muscle", Curve::constant(1)}};
+  m.activation_group_of.assign(mesh.tets.size(), 0);
+  m.gamma.assign(mesh.tets.size(), 0.3);
+  m.pressures.push_back({"pull", mesh.faces_on(1, 1), -0.005, Curve::constant(1)});
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  auto solver = make_linear_solver(LinearSolverKind::Umfpack, false);
+  NewtonSettings cfg;
+  cfg.residual_tol = 1e-13;
+  cfg.line_search = false;
+  NewtonTimes times;
+  const NewtonResult r = newton_solve(pb, s, 1, *solver, cfg, times);
+  ASSERT_TRUE(r.converged) << r.failure;
+  std::vector<double> res;
+  for (const auto& it : r.iterations) res.push_back(it.residual_u);
+  ASSERT_GE(res.size(), 3u);
+  EXPECT_GT(s.u.cwiseAbs().maxCoeff(), 0.2) << "a real deformation";
+  // once close, r_{k+1} <= C r_k^2: the exponent log(r_{k+1}/r_{k})/log(r_k/r_{k-1}) near 2
+  // (the last pair well above round-off, 1e-9 of the first residual)
+  std::size_t k = 1;
+  for (std::size_t i = 1; i + 1 < res.size(); ++i)
+    if (res[i + 1] > 1e-9 * res[0]) k = i;
+  const double order = std::log(res[k + 1] / res[k]) / std::log(res[k] / res[k - 1]);
+  std::string history;
+  for (double x : res) history += fmt::format(" {:.3g}", x);
+  EXPECT_GT(order, 1.7) << "residuals:" << history;
+}
