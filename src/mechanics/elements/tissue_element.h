@@ -29,7 +29,7 @@ struct ElementLaw {
   HillMuscleParams muscle;
   Volumetric volumetric = Volumetric::Compressible;
   double bulk_modulus = std::numeric_limits<double>::infinity();  // kappa, MPa: Mixed (infinite: J = 1) or Penalty
-  double stabilisation = 0.1;                                      // beta, dimensionless (Mixed)
+  double stabilisation = 0.3;                                      // beta, dimensionless (Mixed; Cook's membrane sweep)
   bool has_pressure() const { return volumetric == Volumetric::Mixed; }
   double shear_modulus() const { return kind == LawKind::Muscle ? initial_shear_modulus(muscle) : neo_hookean.mu; }
 };
