@@ -163,13 +163,18 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
   m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
   m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
   m.fibre.assign(mesh.tets.size(), Eigen::Vector3d(1, 1, 0).normalized());
-  m.activation_groups = {{"muscle", Curve::constant(1)}};
+  m.activation_groups = {{"muscle", Curve::ramp(0, 1, 0, 1)}};
   m.activation_group_of.assign(mesh.tets.size(), 0);
   m.gamma.assign(mesh.tets.size(), 0.3);
-  m.pressures.push_back({"pull", mesh.faces_on(1, 1), -0.005, Curve::constant(1)});
+  m.pressures.push_back({"pull", mesh.faces_on(1, 1), -0.005, Curve::ramp(0, 1, 0, 1)});
   MechanicsProblem pb(std::move(m));
   MechanicsState s = pb.initial_state();
   auto solver = make_linear_solver(LinearSolverKind::Umfpack, false);
+  // load-step to 80 %, then one Newton solve for the last 20 %, whose convergence is measured
+  TimeSettings time;
+  time.end_time = 0.8;
+  time.initial_step = 0.2;
+  ASSERT_TRUE(run_time_steps(pb, s, *solver, time, NewtonSettings{}, {}).completed);
   NewtonSettings cfg;
   cfg.residual_tol = 1e-13;
   cfg.line_search = false;
