@@ -92,3 +92,8 @@ pneuma_warnings(pneuma_tissue_mesh)
 add_library(pneuma_vtk_io STATIC io/vtk_mesh_io.cpp)
 target_link_libraries(pneuma_vtk_io PUBLIC pneuma_core PRIVATE fmt::fmt ${VTK_LIBRARIES})
 pneuma_warnings(pneuma_vtk_io)
+
+# Simulation set-up: scenarios (YAML) and the mechanics model built from the fibres stage's model.
+add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_builder.cpp)
+target_link_libraries(pneuma_simulation PUBLIC pneuma_mechanics pneuma_io pneuma_anatomy pneuma_fibres PRIVATE fmt::fmt)
+pneuma_warnings(pneuma_simulation)

@@ -7,6 +7,7 @@ const std::vector<const StageSpec*>& stage_catalog() {
       &labels_stage_spec(),
       &mesh_stage_spec(),
       &fibres_stage_spec(),
+      &solve_stage_spec(),
       &phantom_stage_spec(),
       &selftest_stage_spec(),
   };

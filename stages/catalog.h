@@ -16,5 +16,6 @@ const StageSpec& phantom_stage_spec();
 const StageSpec& labels_stage_spec();
 const StageSpec& mesh_stage_spec();
 const StageSpec& fibres_stage_spec();
+const StageSpec& solve_stage_spec();
 
 }  // namespace pneuma

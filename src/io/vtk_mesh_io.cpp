@@ -7,6 +7,7 @@
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
 #include <vtkPolyData.h>
@@ -49,7 +50,7 @@ void write_xml(Data* data, const fs::path& file) {
 
 }  // namespace
 
-void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file, const CellFields& extra) {
+void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file, const CellFields& extra, const PointFields& point_fields) {
   vtkNew<vtkUnstructuredGrid> grid;
   grid->SetPoints(make_points(m));
   grid->Allocate(static_cast<vtkIdType>(m.tets.size()));
@@ -81,6 +82,35 @@ void write_mesh_vtu(const meshing::TetMesh& m, const fs::path& file, const CellF
     for (vtkIdType i = 0; i < n; ++i) a->SetTuple(i, values[static_cast<std::size_t>(i)].data());
     grid->GetCellData()->AddArray(a);
   }
+  for (const auto& [name, values] : extra.tensors) {
+    if (values.size() != m.tets.size()) throw Error("cell array " + name + ": one tensor per element expected");
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfComponents(9);
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      for (int c = 0; c < 9; ++c) a->SetTypedComponent(i, c, values[static_cast<std::size_t>(i)](c / 3, c % 3));
+    grid->GetCellData()->AddArray(a);
+  }
+  const auto np = static_cast<vtkIdType>(m.points.size());
+  auto add_point_scalars = [&](auto array, const std::string& name, const auto& values) {
+    if (values.size() != m.points.size()) throw Error("point array " + name + ": one value per node expected");
+    array->SetName(name.c_str());
+    array->SetNumberOfValues(np);
+    for (vtkIdType i = 0; i < np; ++i) array->SetValue(i, values[static_cast<std::size_t>(i)]);
+    grid->GetPointData()->AddArray(array);
+  };
+  for (const auto& [name, values] : point_fields.ints) add_point_scalars(vtkSmartPointer<vtkIntArray>::New(), name, values);
+  for (const auto& [name, values] : point_fields.scalars) add_point_scalars(vtkSmartPointer<vtkDoubleArray>::New(), name, values);
+  for (const auto& [name, values] : point_fields.vectors) {
+    if (values.size() != m.points.size()) throw Error("point array " + name + ": one vector per node expected");
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(np);
+    for (vtkIdType i = 0; i < np; ++i) a->SetTuple(i, values[static_cast<std::size_t>(i)].data());
+    grid->GetPointData()->AddArray(a);
+  }
   write_xml<vtkXMLUnstructuredGridWriter>(grid.GetPointer(), file);
 }
 
@@ -103,7 +133,7 @@ void write_surfaces_vtp(const meshing::TetMesh& m, const fs::path& file) {
   write_xml<vtkXMLPolyDataWriter>(poly.GetPointer(), file);
 }
 
-meshing::TetMesh read_mesh_vtu(const fs::path& file) {
+meshing::TetMesh read_mesh_vtu(const fs::path& file, CellFields* extra) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
   vtkNew<vtkXMLUnstructuredGridReader> r;
@@ -127,7 +157,37 @@ meshing::TetMesh read_mesh_vtu(const fs::path& file) {
                       static_cast<int>(ids->GetId(3))});
     m.tet_label.push_back(label->GetValue(c));
   }
+  if (extra) {
+    vtkCellData* cd = g->GetCellData();
+    for (int a = 0; a < cd->GetNumberOfArrays(); ++a) {
+      vtkDataArray* arr = cd->GetArray(a);
+      if (!arr || !arr->GetName() || std::string(arr->GetName()) == "label") continue;
+      const std::string name = arr->GetName();
+      const vtkIdType n = arr->GetNumberOfTuples();
+      if (n != g->GetNumberOfCells()) throw InputError(fmt::format("{}: cell array '{}' has {} values for {} cells", file.string(), name, n, g->GetNumberOfCells()));
+      if (auto* ia = vtkIntArray::SafeDownCast(arr); ia && ia->GetNumberOfComponents() == 1) {
+        std::vector<int> v(static_cast<std::size_t>(n));
+        for (vtkIdType i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = ia->GetValue(i);
+        extra->ints.emplace_back(name, std::move(v));
+      } else if (auto* da = vtkDoubleArray::SafeDownCast(arr); da && da->GetNumberOfComponents() == 1) {
+        std::vector<double> v(static_cast<std::size_t>(n));
+        for (vtkIdType i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = da->GetValue(i);
+        extra->scalars.emplace_back(name, std::move(v));
+      } else if (da && da->GetNumberOfComponents() == 3) {
+        std::vector<Eigen::Vector3d> v(static_cast<std::size_t>(n));
+        for (vtkIdType i = 0; i < n; ++i) da->GetTuple(i, v[static_cast<std::size_t>(i)].data());
+        extra->vectors.emplace_back(name, std::move(v));
+      }
+    }
+  }
   return m;
+}
+
+void write_pvd(const fs::path& file, const std::vector<std::pair<double, std::string>>& files) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (const auto& [t, name] : files) xml += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, name);
+  xml += "  </Collection>\n</VTKFile>\n";
+  write_file_atomic(file, xml);
 }
 
 }  // namespace pneuma::io

@@ -17,11 +17,25 @@ struct CellFields {
   std::vector<std::pair<std::string, std::vector<int>>> ints;
   std::vector<std::pair<std::string, std::vector<double>>> scalars;
   std::vector<std::pair<std::string, std::vector<Eigen::Vector3d>>> vectors;
+  std::vector<std::pair<std::string, std::vector<Eigen::Matrix3d>>> tensors;  // 9 components, row-major
 };
 
-void write_mesh_vtu(const meshing::TetMesh& mesh, const std::filesystem::path& file, const CellFields& extra = {});
+// Per-node arrays (results: displacement, pressure, the model's node ids).
+struct PointFields {
+  std::vector<std::pair<std::string, std::vector<int>>> ints;
+  std::vector<std::pair<std::string, std::vector<double>>> scalars;
+  std::vector<std::pair<std::string, std::vector<Eigen::Vector3d>>> vectors;
+};
+
+void write_mesh_vtu(const meshing::TetMesh& mesh, const std::filesystem::path& file, const CellFields& extra = {},
+                    const PointFields& point_fields = {});
 void write_surfaces_vtp(const meshing::TetMesh& mesh, const std::filesystem::path& file);
-// Reads mesh.vtu back (tetrahedra and `label` only); throws InputError naming the file.
-meshing::TetMesh read_mesh_vtu(const std::filesystem::path& file);
+// Reads mesh.vtu back (tetrahedra and `label`; with `extra`, also every other one-component
+// integer, one-component double and three-component double cell array); throws InputError
+// naming the file.
+meshing::TetMesh read_mesh_vtu(const std::filesystem::path& file, CellFields* extra = nullptr);
+
+// A ParaView collection (.pvd) of one .vtu per time, `files` relative to the .pvd's folder.
+void write_pvd(const std::filesystem::path& file, const std::vector<std::pair<double, std::string>>& files);
 
 }  // namespace pneuma::io

@@ -170,9 +170,10 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
   MechanicsProblem pb(std::move(m));
   MechanicsState s = pb.initial_state();
   auto solver = make_linear_solver(LinearSolverKind::Umfpack, false);
-  // load-step to 80 %, then one Newton solve for the last 20 %, whose convergence is measured
+  // load-step to 95 %, then one Newton solve for the last 5 %, whose convergence is measured
+  // (close enough to be in the asymptotic range from the first iteration)
   TimeSettings time;
-  time.end_time = 0.8;
+  time.end_time = 0.95;
   time.initial_step = 0.2;
   ASSERT_TRUE(run_time_steps(pb, s, *solver, time, NewtonSettings{}, {}).completed);
   NewtonSettings cfg;
@@ -194,4 +195,43 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
   std::string history;
   for (double x : res) history += fmt::format(" {:.3g}", x);
   EXPECT_GT(order, 1.7) << "residuals:" << history;
+}
+
+// The assembled tangent (elements, pressure, follower load, supports removed) against central
+// differences of the assembled residual, along random directions at a deformed state.
+TEST(MechanicsVerification, AssembledTangentMatchesTheResidual) {
+  const auto mesh = test::box_mesh(2, Eigen::Vector3d(10, 8, 6));
+  ElementLaw muscle;
+  muscle.kind = LawKind::Muscle;
+  muscle.volumetric = Volumetric::Mixed;
+  ElementLaw bone;
+  bone.neo_hookean = {5.18, 10.05};
+  FeModel m = block_model(mesh, muscle);
+  m.laws.push_back(bone);
+  for (std::size_t e = 0; e < m.tets.size(); e += 3) m.law_of[e] = 1;  // a mixture, sharing nodes
+  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d(1, 0.5, 0.2).normalized());
+  m.activation_groups = {{"muscle", Curve::constant(1)}};
+  m.activation_group_of.assign(mesh.tets.size(), 0);
+  m.gamma.assign(mesh.tets.size(), 0.4);
+  m.pressures.push_back({"push", mesh.faces_on(1, 1), 0.01, Curve::constant(1)});
+  m.tractions.push_back({"pull", mesh.faces_on(0, 1), Eigen::Vector3d(0.01, 0, 0.002), Curve::constant(1)});
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  for (Eigen::Index i = 0; i < s.u.size(); ++i) s.u(i) = 0.3 * std::sin(1.7 * static_cast<double>(i));
+  for (Eigen::Index i = 0; i < s.p.size(); ++i) s.p(i) = 0.01 * std::cos(0.9 * static_cast<double>(i));
+  Eigen::VectorXd R(pb.unknowns()), Rp(pb.unknowns()), Rm(pb.unknowns());
+  SparseMatrix K;
+  ASSERT_TRUE(pb.assemble(s, 1, R, &K).valid);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd v(pb.unknowns());
+    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = std::sin(3.1 * static_cast<double>(i) + trial);
+    const double h = 1e-6;
+    MechanicsState a = s, b = s;
+    pb.apply(a, v, h);
+    pb.apply(b, v, -h);
+    pb.assemble(a, 1, Rp, nullptr);
+    pb.assemble(b, 1, Rm, nullptr);
+    const Eigen::VectorXd fd = (Rp - Rm) / (2 * h), Kv = K * v;
+    EXPECT_LT((fd - Kv).cwiseAbs().maxCoeff(), 1e-6 * Kv.cwiseAbs().maxCoeff()) << "direction " << trial;
+  }
 }

@@ -32,14 +32,48 @@ int segment(double l) {
 }
 }  // namespace
 
+namespace {
+// The join at breakpoint k (between segments k - 1 and k): f = L1 + (L2 - L1) S over
+// |z| < h, z = lambda - k, S the C1 smoothstep 3t^2 - 2t^3 of t = (z + h) / (2h). Written as
+// a correction to the segment's own line: (L2 - L1) (S - [z > 0]).
+struct Join {
+  double at, gap, ds;  // breakpoint, L2 - L1 there, slope2 - slope1
+};
+Join join_at(const ForceLength& f, int k) {
+  const double x = kLow + k * kWidth;
+  const auto K = static_cast<std::size_t>(k);
+  return {x, (f.slope[K] - f.slope[K - 1]) * x + f.intercept[K] - f.intercept[K - 1], f.slope[K] - f.slope[K - 1]};
+}
+}  // namespace
+
 double ForceLength::value(double l) const {
   const int s = segment(l);
-  return s < 0 ? 0 : slope[static_cast<std::size_t>(s)] * l + intercept[static_cast<std::size_t>(s)];
+  if (s < 0) return 0;
+  double f = slope[static_cast<std::size_t>(s)] * l + intercept[static_cast<std::size_t>(s)];
+  const double h = smoothing / 2;
+  for (int k = 1; k < kSegments && h > 0; ++k) {
+    const Join j = join_at(*this, k);
+    const double z = l - j.at;
+    if (std::abs(z) >= h) continue;
+    const double t = (z + h) / (2 * h), S = t * t * (3 - 2 * t);
+    f += (j.gap + j.ds * z) * (S - (s >= k ? 1.0 : 0.0));  // the base line is segment s's
+  }
+  return f;
 }
 
 double ForceLength::slope_at(double l) const {
   const int s = segment(l);
-  return s < 0 ? 0 : slope[static_cast<std::size_t>(s)];
+  if (s < 0) return 0;
+  double d = slope[static_cast<std::size_t>(s)];
+  const double h = smoothing / 2;
+  for (int k = 1; k < kSegments && h > 0; ++k) {
+    const Join j = join_at(*this, k);
+    const double z = l - j.at;
+    if (std::abs(z) >= h) continue;
+    const double t = (z + h) / (2 * h), S = t * t * (3 - 2 * t), dS = 6 * t * (1 - t) / (2 * h);
+    d += j.ds * (S - (s >= k ? 1.0 : 0.0)) + (j.gap + j.ds * z) * dS;
+  }
+  return d;
 }
 
 double ForceLength::integral(double l) const {
@@ -54,7 +88,23 @@ double ForceLength::integral(double l) const {
     const double a = std::max(lo, kLow + s * kWidth), b = std::min(hi, kLow + (s + 1) * kWidth);
     if (b > a) sum += piece(s, a, b);
   }
-  return l >= 1 ? sum : -sum;
+  double F = l >= 1 ? sum : -sum;
+  // plus each join's correction, integrated from below the join
+  const double h = smoothing / 2;
+  auto correction = [&](const Join& j, double x) {
+    const double z = std::min(x - j.at, h);
+    if (z <= -h) return 0.0;
+    const double T = (z + h) / (2 * h);
+    const double T3 = T * T * T, T4 = T3 * T, T5 = T4 * T;
+    const double smooth = 2 * h * (j.gap * (T3 - T4 / 2) + j.ds * h * (-0.8 * T5 + 2 * T4 - T3));
+    return smooth - (z > 0 ? j.gap * z + j.ds * z * z / 2 : 0.0);
+  };
+  if (h > 0)
+    for (int k = 1; k < kSegments; ++k) {
+      const Join j = join_at(*this, k);
+      F += correction(j, l) - correction(j, 1.0);
+    }
+  return F;
 }
 
 const ForceLength& force_length(ForceLengthTable table) {

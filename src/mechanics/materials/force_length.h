@@ -28,9 +28,17 @@ double passive_stress_integral(const PassiveFibreParams& p, double lambda);  // 
 
 enum class ForceLengthTable { Intercostal, Diaphragm };
 
+// Newton's method needs a continuous tangent: at each interior breakpoint (0.7 ... 1.1) the
+// two lines are joined by the parabola over [k - h, k + h] that matches both lines' values and
+// slopes there (h = smoothing / 2). The activated fibres of a nearly isometric contraction sit at
+// the optimum 1.0, where the slope jumps from +3.10 to -2.30 (eq. 2.9): unsmoothed, Newton
+// stalls there at 1e-4 of its first residual on the thorax. With the default 0.01 the curve
+// moves by at most |s2 - s1| h / 4 = 0.007 (at 1.0, intercostal), and only within 0.005 of a
+// breakpoint. The value jumps at 0.6 and 1.2 (the tables' ends) stay as published.
 struct ForceLength {
   // segment s covers [0.6 + 0.1 s, 0.7 + 0.1 s): f = slope[s] * lambda + intercept[s]
   std::array<double, 6> slope{}, intercept{};
+  double smoothing = 0.01;  // width of the parabolic joins, in stretch; 0: the piecewise linear table
   double value(double lambda) const;
   double slope_at(double lambda) const;
   double integral(double lambda) const;  // int_1^lambda f

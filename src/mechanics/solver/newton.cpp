@@ -79,7 +79,10 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
         continue;
       }
       const double g = dx.dot(R_trial);
-      if (!cfg.line_search || ls >= cfg.line_search_max || std::abs(g) <= cfg.line_search_ratio * std::abs(g0) || step <= cfg.min_step) break;
+      // accept: no search wanted, enough tries, the directional residual fell enough, or the
+      // full step already lowers the residual (near convergence g is round-off and says nothing)
+      const bool full_step_helps = ls == 0 && trial.residual_u_norm < rep.residual_u_norm && trial.residual_p_norm <= std::max(rep.residual_p_norm, p_tol);
+      if (!cfg.line_search || ls >= cfg.line_search_max || std::abs(g) <= cfg.line_search_ratio * std::abs(g0) || full_step_helps || step <= cfg.min_step) break;
       // secant on g(s) = dx . R(s): zero of the line through (0, g0) and (step, g)
       const double next = g0 * step / (g0 - g);
       step = std::clamp(std::isfinite(next) && next > 0 ? next : step / 2, cfg.min_step, 1.0);

@@ -51,8 +51,9 @@ TEST(NeoHookean, RejectsBadParameters) {
 }
 
 TEST(ForceLength, TablesMatchTheThesisEquations) {
-  const auto& ic = force_length(ForceLengthTable::Intercostal);
-  const auto& dia = force_length(ForceLengthTable::Diaphragm);
+  ForceLength ic = force_length(ForceLengthTable::Intercostal);
+  ForceLength dia = force_length(ForceLengthTable::Diaphragm);
+  ic.smoothing = dia.smoothing = 0;  // the published tables
   EXPECT_NEAR(ic.value(1.0), 1.0, 1e-12);        // eq. 2.9: -2.30 + 3.30
   EXPECT_NEAR(ic.value(0.95), 3.10 * 0.95 - 2.10, 1e-12);
   EXPECT_NEAR(ic.value(1.15), -3.20 * 1.15 + 4.29, 1e-12);
@@ -67,6 +68,32 @@ TEST(ForceLength, TablesMatchTheThesisEquations) {
     const double a = std::min(1.0, l), b = std::max(1.0, l);
     for (int i = 0; i < n; ++i) sum += ic.value(a + (i + 0.5) * (b - a) / n) * (b - a) / n;
     EXPECT_NEAR(ic.integral(l), l >= 1 ? sum : -sum, 1e-6) << l;
+  }
+}
+
+TEST(ForceLength, SmoothedJoinsAreC1AndClose) {
+  for (auto which : {ForceLengthTable::Intercostal, ForceLengthTable::Diaphragm}) {
+    const ForceLength& smooth = force_length(which);
+    ForceLength table = smooth;
+    table.smoothing = 0;
+    const double h = smooth.smoothing / 2;
+    double worst = 0;
+    for (double l = 0.6005; l < 1.1995; l += 1e-4) {
+      worst = std::max(worst, std::abs(smooth.value(l) - table.value(l)));
+      const double d = 1e-7;
+      EXPECT_NEAR((smooth.value(l + d) - smooth.value(l - d)) / (2 * d), smooth.slope_at(l), 1e-4) << l;  // C1: no jumps
+    }
+    EXPECT_LT(worst, 0.01);
+    for (double l = 0.6; l < 1.2; l += 0.0007)  // unchanged away from the joins
+      if (std::abs(l * 10 - std::round(l * 10)) * 0.1 > h + 1e-9) EXPECT_EQ(smooth.value(l), table.value(l)) << l;
+    for (double l : {0.62, 0.703, 0.7985, 0.998, 1.0, 1.002, 1.097, 1.19, 1.3, 0.5}) {  // the antiderivative
+      double sum = 0;
+      const int n = 400000;
+      // f is 0 outside [0.6, 1.2): sum only inside, where the midpoint rule sees no jump
+      const double a = std::max(0.6, std::min(1.0, l)), b = std::min(1.2, std::max(1.0, l));
+      for (int i = 0; i < n; ++i) sum += smooth.value(a + (i + 0.5) * (b - a) / n) * (b - a) / n;
+      EXPECT_NEAR(smooth.integral(l), l >= 1 ? sum : -sum, 1e-7) << l;
+    }
   }
 }
 

@@ -1,0 +1,276 @@
+#include "simulation/model_builder.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "anatomy/label_schema.h"
+#include "core/error.h"
+
+namespace pneuma::simulation {
+
+namespace {
+
+const nlohmann::json* find_set(const nlohmann::json& lm, const std::string& set) {
+  if (lm.contains(set)) return &lm.at(set);
+  return nullptr;
+}
+
+template <class T>
+const std::vector<T>* field(const std::vector<std::pair<std::string, std::vector<T>>>& fields, const std::string& name) {
+  for (const auto& [n, v] : fields)
+    if (n == name) return &v;
+  return nullptr;
+}
+
+// probes: point_a, left_dome_apex, right_dome_apex, rib_<side>_<k>_lateral
+int probe_node(const nlohmann::json& lm, const std::string& name, const std::string& src) {
+  auto node_of = [&](const nlohmann::json& j) -> int {
+    if (j.is_object() && j.contains("node")) return j["node"].get<int>();
+    throw InputError(src + ": landmark '" + name + "' has no node");
+  };
+  if (name == "point_a" && lm.contains("point_a")) return node_of(lm["point_a"]);
+  if ((name == "left_dome_apex" || name == "right_dome_apex") && lm.contains("diaphragm") && lm["diaphragm"].contains(name))
+    return node_of(lm["diaphragm"][name]);
+  const std::string suffix = "_lateral";
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 && lm.contains("ribs")) {
+    const std::string rib = name.substr(0, name.size() - suffix.size());
+    for (const auto& r : lm["ribs"])
+      if (r.value("rib", "") == rib && r.contains("lateral_extreme")) return node_of(r["lateral_extreme"]);
+  }
+  throw InputError(src + ": no landmark point '" + name + "' (point_a, left_dome_apex, right_dome_apex, rib_<left|right>_<k>_lateral)");
+}
+
+// Pieces of the kept elements that share no node with a support float: the tangent is singular
+// there. Per piece: its elements (mechanics numbering).
+std::vector<std::vector<int>> floating_pieces(const BuiltModel& b) {
+  const auto& fe = b.fe;
+  std::vector<int> parent(fe.points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  std::function<int(int)> root = [&](int v) { return parent[static_cast<std::size_t>(v)] == v ? v : parent[static_cast<std::size_t>(v)] = root(parent[static_cast<std::size_t>(v)]); };
+  for (const auto& q : fe.tets)
+    for (int a = 1; a < 4; ++a) parent[static_cast<std::size_t>(root(q[static_cast<std::size_t>(a)]))] = root(q[0]);
+  std::vector<char> held(fe.points.size(), 0);
+  for (const auto& s : fe.supports)
+    for (int v : s.nodes) held[static_cast<std::size_t>(root(v))] = 1;
+  std::map<int, std::vector<int>> pieces;
+  for (std::size_t e = 0; e < fe.tets.size(); ++e) {
+    const int r = root(fe.tets[e][0]);
+    if (!held[static_cast<std::size_t>(r)]) pieces[r].push_back(static_cast<int>(e));
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& [r, el] : pieces) out.push_back(std::move(el));
+  return out;
+}
+
+std::string piece_labels(const BuiltModel& b, const std::vector<int>& piece) {
+  std::map<std::string, std::size_t> labels;
+  for (int e : piece) ++labels[schema::label_name(static_cast<std::uint8_t>(b.labels[static_cast<std::size_t>(e)]))];
+  std::string names;
+  for (const auto& [l, c] : labels) {
+    if (names.size() > 300) return names + ", ...";
+    names += (names.empty() ? "" : ", ") + l;
+  }
+  return names;
+}
+
+}  // namespace
+
+std::vector<int> landmark_nodes(const nlohmann::json& lm, const std::string& set, const std::string& src) {
+  const nlohmann::json* j = find_set(lm, set);
+  if (!j) {
+    for (const auto& m : lm.value("missing", nlohmann::json::array()))
+      if (m.value("landmark", "") == set) throw InputError(src + ": landmark set '" + set + "' is missing from this model: " + m.value("why", ""));
+    throw InputError(src + ": no landmark set '" + set + "'");
+  }
+  std::vector<int> nodes;
+  auto take = [&](const nlohmann::json& list) {
+    for (const auto& x : list) {
+      if (x.is_number_integer()) nodes.push_back(x.get<int>());
+      else if (x.is_array())
+        for (const auto& y : x) nodes.push_back(y.get<int>());
+    }
+  };
+  if (j->is_array()) take(*j);
+  else if (j->is_object() && j->contains("nodes")) take((*j)["nodes"]);
+  else if (j->is_object() && j->contains("node")) nodes.push_back((*j)["node"].get<int>());
+  else throw InputError(src + ": landmark '" + set + "' is not a node or face set");
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+namespace {
+
+BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields, const nlohmann::json& lm, const Scenario& sc, const std::string& src,
+                      const std::vector<char>& excluded) {
+  BuiltModel out;
+  auto& fe = out.fe;
+  std::map<std::string, int> law_of_group;
+  for (const auto& m : sc.materials) {
+    law_of_group[m.group] = static_cast<int>(fe.laws.size());
+    fe.laws.push_back(m.law);
+    fe.law_names.push_back(m.group);
+  }
+  const auto* group = field(fields.ints, "group");
+  const auto* side = field(fields.ints, "side");
+  const auto* interspace = field(fields.ints, "interspace");
+  const auto* fragment = field(fields.ints, "fragment");
+  const auto* fibre = field(fields.vectors, "fibre");
+  const bool needs_fibres = std::any_of(sc.materials.begin(), sc.materials.end(), [](const MaterialSpec& m) { return m.law.kind == mechanics::LawKind::Muscle; });
+  if (needs_fibres && (!group || !fibre)) throw InputError("the model has no cell data 'group' and 'fibre': give the fibres stage's model.vtu, not the mesh");
+  // elements kept and nodes renumbered
+  std::vector<int> new_node(mesh.points.size(), -1);
+  std::map<std::string, std::size_t> dropped;
+  for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
+    const auto d = schema::describe(static_cast<std::uint8_t>(mesh.tet_label[e]));
+    const std::string g = d ? schema::material_group(d->tissue) : "none";
+    const auto it = law_of_group.find(g);
+    if (!excluded.empty() && excluded[e]) continue;
+    if (it == law_of_group.end()) {
+      ++dropped[g];
+      continue;
+    }
+    std::array<int, 4> q;
+    for (int a = 0; a < 4; ++a) {
+      int& nn = new_node[static_cast<std::size_t>(mesh.tets[e][static_cast<std::size_t>(a)])];
+      if (nn < 0) {
+        nn = static_cast<int>(out.model_node.size());
+        out.model_node.push_back(mesh.tets[e][static_cast<std::size_t>(a)]);
+      }
+      q[static_cast<std::size_t>(a)] = nn;
+    }
+    fe.tets.push_back(q);
+    fe.law_of.push_back(it->second);
+    out.model_element.push_back(static_cast<int>(e));
+    out.labels.push_back(mesh.tet_label[e]);
+  }
+  for (const auto& [g, n] : dropped) out.notes.push_back(fmt::format("{} {} elements left out (no material for this tissue group)", n, g));
+  if (fe.tets.empty()) throw InputError("no element of the model belongs to a tissue group the scenario gives a material");
+  for (int v : out.model_node) fe.points.push_back(mesh.points[static_cast<std::size_t>(v)]);
+  // fibres and activation
+  const std::size_t n_el = fe.tets.size();
+  fe.fibre.assign(n_el, Eigen::Vector3d::Zero());
+  fe.gamma.assign(n_el, 0.0);
+  fe.activation_group_of.assign(n_el, -1);
+  for (const auto& m : sc.muscles) fe.activation_groups.push_back({m.name, m.alpha});
+  std::vector<std::size_t> matched(sc.muscles.size(), 0);
+  std::size_t no_fibre = 0;
+  for (std::size_t i = 0; i < n_el; ++i) {
+    const auto e = static_cast<std::size_t>(out.model_element[i]);
+    if (fibre) fe.fibre[i] = (*fibre)[e];
+    const bool muscle_law = fe.laws[static_cast<std::size_t>(fe.law_of[i])].kind == mechanics::LawKind::Muscle;
+    if (muscle_law && !(fe.fibre[i].norm() > 0.5)) ++no_fibre;
+    if (!group) continue;
+    for (std::size_t k = 0; k < sc.muscles.size(); ++k) {
+      const auto& ms = sc.muscles[k];
+      auto in = [](const std::vector<int>& list, const std::vector<int>* f, std::size_t at) {
+        return list.empty() || (f && std::find(list.begin(), list.end(), (*f)[at]) != list.end());
+      };
+      if (std::find(ms.groups.begin(), ms.groups.end(), (*group)[e]) == ms.groups.end()) continue;
+      if (!in(ms.interspaces, interspace, e) || !in(ms.sides, side, e) || !in(ms.fragments, fragment, e)) continue;
+      if (!muscle_law) throw InputError(fmt::format("muscle group '{}' takes elements whose material is not hill_muscle", ms.name));
+      fe.activation_group_of[i] = static_cast<int>(k);
+      if (ms.gamma) fe.gamma[i] = *ms.gamma;
+      else {
+        const auto* map = field(fields.scalars, ms.gamma_map);
+        if (!map) throw InputError(fmt::format("muscle group '{}': gamma 'map' needs cell data '{}' in the model", ms.name, ms.gamma_map));
+        fe.gamma[i] = (*map)[e];
+      }
+      if (ms.craniocaudal) fe.fibre[i] = Eigen::Vector3d::UnitZ();
+      ++matched[k];
+      break;
+    }
+  }
+  if (no_fibre) throw InputError(fmt::format("{} elements with the muscle law have no fibre direction in the model", no_fibre));
+  for (std::size_t k = 0; k < sc.muscles.size(); ++k)
+    if (!matched[k]) throw InputError(fmt::format("muscle group '{}' selects no element of the model", sc.muscles[k].name));
+  // supports
+  auto local_nodes = [&](const std::string& set, const std::string& what) {
+    std::vector<int> nodes;
+    const std::vector<int> ids = landmark_nodes(lm, set, src);
+    for (int v : ids) {
+      if (v < 0 || static_cast<std::size_t>(v) >= new_node.size()) throw InputError(fmt::format("{}: landmark '{}' names node {}, not in the model", src, set, v));
+      if (new_node[static_cast<std::size_t>(v)] >= 0) nodes.push_back(new_node[static_cast<std::size_t>(v)]);
+    }
+    if (nodes.empty()) throw InputError(fmt::format("{} '{}': none of its {} nodes belongs to the tissues the scenario keeps", what, set, ids.size()));
+    if (nodes.size() < ids.size()) out.notes.push_back(fmt::format("{} '{}': {} of its {} nodes are in the kept tissues", what, set, nodes.size(), ids.size()));
+    return nodes;
+  };
+  for (const auto& s : sc.supports) {
+    if (!s.set.empty()) {
+      fe.supports.push_back({s.set, local_nodes(s.set, "support"), s.components});
+      continue;
+    }
+    std::vector<int> nodes;
+    for (std::size_t e = 0; e < fe.tets.size(); ++e) {
+      const auto d = schema::describe(static_cast<std::uint8_t>(out.labels[e]));
+      if (d && schema::tissue_name(d->tissue) == s.tissue) nodes.insert(nodes.end(), fe.tets[e].begin(), fe.tets[e].end());
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    if (nodes.empty()) throw InputError("support: no kept element is of tissue '" + s.tissue + "'");
+    fe.supports.push_back({s.tissue, nodes, s.components});
+  }
+  for (const auto& l : sc.loads) {
+    if (l.kind == LoadSpec::Kind::Force) {
+      fe.forces.push_back({l.name, local_nodes(l.set, "load"), l.force, l.curve});
+      continue;
+    }
+    const nlohmann::json* j = find_set(lm, l.set);
+    if (!j || !j->is_array() || j->empty() || !(*j)[0].is_array()) throw InputError(fmt::format("{}: pressure load '{}': landmark '{}' is not a face set", src, l.name, l.set));
+    mechanics::SurfacePressure p{l.name, {}, l.pressure, l.curve};
+    for (const auto& f : *j) {
+      std::array<int, 3> t;
+      bool kept = true;
+      for (int a = 0; a < 3; ++a) {
+        const int v = f[static_cast<std::size_t>(a)].get<int>();
+        kept &= v >= 0 && static_cast<std::size_t>(v) < new_node.size() && new_node[static_cast<std::size_t>(v)] >= 0;
+        if (kept) t[static_cast<std::size_t>(a)] = new_node[static_cast<std::size_t>(v)];
+      }
+      if (kept) p.triangles.push_back(t);
+    }
+    if (p.triangles.empty()) throw InputError(fmt::format("pressure load '{}': no face of '{}' lies on the kept tissues", l.name, l.set));
+    fe.pressures.push_back(std::move(p));
+  }
+  for (const auto& name : sc.probes) {
+    const int v = probe_node(lm, name, src);
+    if (v < 0 || static_cast<std::size_t>(v) >= new_node.size() || new_node[static_cast<std::size_t>(v)] < 0)
+      throw InputError(fmt::format("probe '{}': its node {} is not in the kept tissues", name, v));
+    out.probes.push_back({name, new_node[static_cast<std::size_t>(v)]});
+  }
+  return out;
+}
+
+}  // namespace
+
+// Small floating pieces (islands of a layer, under 0.5 % of the model together) are left out
+// with a note; a large one is an error that names its tissues.
+BuiltModel build_model(const meshing::TetMesh& mesh, const io::CellFields& fields, const nlohmann::json& lm, const Scenario& sc,
+                       const std::string& src) {
+  BuiltModel b = build_once(mesh, fields, lm, sc, src, {});
+  const auto pieces = floating_pieces(b);
+  if (pieces.empty()) return b;
+  std::size_t floating = 0;
+  for (const auto& p : pieces) floating += p.size();
+  if (floating > b.fe.tets.size() / 200) {
+    std::string what;
+    for (const auto& p : pieces) what += fmt::format("\n  {} elements: {}", p.size(), piece_labels(b, p));
+    throw InputError(fmt::format("{} pieces of the model ({} of its {} elements) are attached to no support, so the stiffness matrix would be singular:{}\n"
+                                 "Support them (e.g. supports: - {{tissue: vertebra}}), or give a material to the tissue that joins them to the rest.",
+                                 pieces.size(), floating, b.fe.tets.size(), what));
+  }
+  std::vector<char> excluded(mesh.tets.size(), 0);
+  std::vector<std::string> notes;
+  for (const auto& p : pieces) {
+    for (int e : p) excluded[static_cast<std::size_t>(b.model_element[static_cast<std::size_t>(e)])] = 1;
+    notes.push_back(fmt::format("left out a piece of {} elements attached to no support ({})", p.size(), piece_labels(b, p)));
+  }
+  BuiltModel again = build_once(mesh, fields, lm, sc, src, excluded);
+  again.notes.insert(again.notes.end(), notes.begin(), notes.end());
+  return again;
+}
+
+}  // namespace pneuma::simulation

@@ -1,0 +1,256 @@
+#include "simulation/scenario.h"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "anatomy/fibres/fibre_model.h"
+
+namespace pneuma::simulation {
+
+namespace {
+
+using mechanics::Curve;
+
+Curve read_curve(const YamlDocument& doc, const YAML::Node& n, const std::string& what) {
+  if (n.IsScalar()) return Curve::constant(doc.as_number(n, what));
+  doc.require_sequence(n, what + " (a number or a list of [time, value] pairs)");
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& p : n) {
+    if (!p.IsSequence() || p.size() != 2) doc.fail(p, what + ": each point is [time, value]");
+    pts.emplace_back(doc.as_number(p[0], what + " time"), doc.as_number(p[1], what + " value"));
+  }
+  try {
+    return Curve(pts, doc.where(n) + ": " + what);
+  } catch (const Error& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+double positive(const YamlDocument& doc, const YAML::Node& n, const std::string& what, bool allow_zero = false) {
+  const double v = doc.as_number(n, what);
+  if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0)) doc.fail(n, fmt::format("{} must be {} 0, got {}", what, allow_zero ? ">=" : ">", v));
+  return v;
+}
+
+MaterialSpec read_material(const YamlDocument& doc, const YAML::Node& key, const YAML::Node& n) {
+  MaterialSpec m;
+  m.group = doc.as_string(key, "material group");
+  static const std::vector<std::string> groups = {"bone", "cartilage", "tendon", "intercostal_muscle", "diaphragm_muscle", "lung", "pleura", "heart", "abdomen", "soft_tissue"};
+  if (std::find(groups.begin(), groups.end(), m.group) == groups.end())
+    doc.fail(key, "unknown material group '" + m.group + "' (bone, cartilage, tendon, intercostal_muscle, diaphragm_muscle, lung, pleura, heart, abdomen, soft_tissue)");
+  const std::string what = "materials." + m.group;
+  doc.require_map(n, what);
+  const std::string law = doc.as_string(doc.required(n, "law", what), what + ".law");
+  auto& L = m.law;
+  if (law == "neo_hookean") {
+    doc.allow_keys(n, {"law", "mu", "lambda", "incompressible", "bulk_modulus", "stabilisation"}, what);
+    L.kind = mechanics::LawKind::NeoHookean;
+    L.neo_hookean.mu = positive(doc, doc.required(n, "mu", what), what + ".mu (MPa)");
+    L.neo_hookean.lambda = positive(doc, doc.required(n, "lambda", what), what + ".lambda (MPa)", true);
+  } else if (law == "hill_muscle") {
+    doc.allow_keys(n, {"law", "c", "b", "T0", "a", "A", "force_length", "incompressible", "bulk_modulus", "stabilisation"}, what);
+    L.kind = mechanics::LawKind::Muscle;
+    L.volumetric = mechanics::Volumetric::Mixed;
+    if (n["c"]) L.muscle.c = positive(doc, n["c"], what + ".c (MPa)");
+    if (n["b"]) L.muscle.b = positive(doc, n["b"], what + ".b");
+    if (n["T0"]) L.muscle.T0 = positive(doc, n["T0"], what + ".T0 (MPa)", true);
+    if (n["a"]) L.muscle.passive.a = positive(doc, n["a"], what + ".a", true);
+    if (n["A"]) L.muscle.passive.A = positive(doc, n["A"], what + ".A (MPa)", true);
+    const std::string fl = n["force_length"] ? doc.as_string(n["force_length"], what + ".force_length")
+                                             : (m.group == "diaphragm_muscle" ? "diaphragm" : "intercostal");
+    if (fl == "intercostal") L.muscle.table = mechanics::ForceLengthTable::Intercostal;
+    else if (fl == "diaphragm") L.muscle.table = mechanics::ForceLengthTable::Diaphragm;
+    else doc.fail(n["force_length"], what + ".force_length must be intercostal (eq. 2.9) or diaphragm (eq. 2.10)");
+  } else {
+    doc.fail(n["law"], what + ".law must be neo_hookean or hill_muscle, not '" + law + "'");
+  }
+  if (n["incompressible"]) {
+    const std::string v = doc.as_string(n["incompressible"], what + ".incompressible");
+    if (v == "mixed") L.volumetric = mechanics::Volumetric::Mixed;
+    else if (v == "penalty") L.volumetric = mechanics::Volumetric::Penalty;
+    else if (v == "no") L.volumetric = mechanics::Volumetric::Compressible;
+    else doc.fail(n["incompressible"], what + ".incompressible must be mixed, penalty or no");
+    if (L.kind == mechanics::LawKind::Muscle && L.volumetric == mechanics::Volumetric::Compressible)
+      doc.fail(n["incompressible"], what + ": the muscle law is isochoric only; it needs mixed or penalty");
+  }
+  if (n["bulk_modulus"]) {
+    const YAML::Node k = n["bulk_modulus"];
+    L.bulk_modulus = k.IsScalar() && (k.Scalar() == "inf" || k.Scalar() == ".inf") ? std::numeric_limits<double>::infinity() : positive(doc, k, what + ".bulk_modulus (MPa)");
+  }
+  if (L.volumetric == mechanics::Volumetric::Penalty && !std::isfinite(L.bulk_modulus))
+    doc.fail(n, what + ": the penalty treatment needs a finite bulk_modulus (MPa)");
+  if (n["stabilisation"]) L.stabilisation = positive(doc, n["stabilisation"], what + ".stabilisation");
+  return m;
+}
+
+std::array<bool, 3> read_components(const YamlDocument& doc, const YAML::Node& n, const std::string& what) {
+  std::array<bool, 3> c{false, false, false};
+  for (const std::string& s : doc.as_string_list(n, what)) {
+    if (s == "x") c[0] = true;
+    else if (s == "y") c[1] = true;
+    else if (s == "z") c[2] = true;
+    else doc.fail(n, what + ": components are x, y and z, not '" + s + "'");
+  }
+  return c;
+}
+
+std::vector<int> read_ints(const YamlDocument& doc, const YAML::Node& n, const std::string& what, int lo, int hi) {
+  doc.require_sequence(n, what);
+  std::vector<int> out;
+  for (const auto& v : n) {
+    const long long x = doc.as_integer(v, what);
+    if (x < lo || x > hi) doc.fail(v, fmt::format("{}: {} is outside {}..{}", what, x, lo, hi));
+    out.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
+MuscleSpec read_muscle(const YamlDocument& doc, const YAML::Node& n, std::size_t index) {
+  MuscleSpec m;
+  const std::string what = fmt::format("muscles[{}]", index);
+  doc.require_map(n, what);
+  doc.allow_keys(n, {"name", "groups", "interspaces", "sides", "fragments", "gamma", "alpha", "fibres"}, what);
+  m.name = doc.as_string(doc.required(n, "name", what), what + ".name");
+  for (const std::string& g : doc.as_string_list(doc.required(n, "groups", what), what + ".groups")) {
+    int id = -1;
+    for (auto x : {fibres::Muscle::External, fibres::Muscle::Internal, fibres::Muscle::Parasternal, fibres::Muscle::DiaphragmCostal, fibres::Muscle::DiaphragmCrural})
+      if (fibres::muscle_name(x) == g) id = static_cast<int>(x);
+    if (id < 0) doc.fail(n["groups"], what + ".groups: unknown muscle '" + g + "' (external_intercostal, internal_intercostal, parasternal_intercostal, diaphragm_costal, diaphragm_crural)");
+    m.groups.push_back(id);
+    if (m.gamma_map.empty()) m.gamma_map = "gamma_" + g;
+  }
+  if (n["interspaces"]) m.interspaces = read_ints(doc, n["interspaces"], what + ".interspaces", 1, 11);
+  if (n["fragments"]) m.fragments = read_ints(doc, n["fragments"], what + ".fragments", 1, 36);
+  if (n["sides"])
+    for (const std::string& s : doc.as_string_list(n["sides"], what + ".sides")) {
+      if (s == "left") m.sides.push_back(1);
+      else if (s == "right") m.sides.push_back(-1);
+      else doc.fail(n["sides"], what + ".sides: left or right, not '" + s + "'");
+    }
+  if (n["gamma"]) {
+    if (n["gamma"].IsScalar() && n["gamma"].Scalar() == "map") {
+      // keep gamma unset: the model's map for the first group
+    } else {
+      const double g = doc.as_number(n["gamma"], what + ".gamma");
+      if (!(g >= 0 && g <= 1)) doc.fail(n["gamma"], what + ".gamma must be in 0..1 (or 'map')");
+      m.gamma = g;
+    }
+  }
+  m.alpha = n["alpha"] ? read_curve(doc, n["alpha"], what + ".alpha") : Curve::ramp(0, 1, 0, 1);
+  if (n["fibres"]) {
+    const std::string f = doc.as_string(n["fibres"], what + ".fibres");
+    if (f == "craniocaudal") m.craniocaudal = true;
+    else if (f != "model") doc.fail(n["fibres"], what + ".fibres must be model or craniocaudal");
+  }
+  return m;
+}
+
+LoadSpec read_load(const YamlDocument& doc, const YAML::Node& n, std::size_t index) {
+  LoadSpec l;
+  const std::string what = fmt::format("loads[{}]", index);
+  doc.require_map(n, what);
+  const std::string type = doc.as_string(doc.required(n, "type", what), what + ".type");
+  l.set = doc.as_string(doc.required(n, "set", what), what + ".set");
+  l.name = n["name"] ? doc.as_string(n["name"], what + ".name") : l.set;
+  if (type == "pressure") {
+    doc.allow_keys(n, {"type", "name", "set", "kpa", "curve"}, what);
+    l.kind = LoadSpec::Kind::Pressure;
+    const double kpa = doc.as_number(doc.required(n, "kpa", what), what + ".kpa");
+    if (!std::isfinite(kpa)) doc.fail(n["kpa"], what + ".kpa must be a finite number");
+    l.pressure = kpa * 1e-3;  // MPa
+  } else if (type == "force") {
+    doc.allow_keys(n, {"type", "name", "set", "newton", "curve"}, what);
+    l.kind = LoadSpec::Kind::Force;
+    const YAML::Node f = doc.required(n, "newton", what);
+    if (!f.IsSequence() || f.size() != 3) doc.fail(f, what + ".newton is the total force [x, y, z] in N");
+    for (int i = 0; i < 3; ++i) l.force(i) = doc.as_number(f[static_cast<std::size_t>(i)], what + ".newton");
+  } else {
+    doc.fail(n["type"], what + ".type must be pressure or force, not '" + type + "'");
+  }
+  l.curve = n["curve"] ? read_curve(doc, n["curve"], what + ".curve") : Curve::ramp(0, 1, 0, 1);
+  return l;
+}
+
+}  // namespace
+
+Scenario read_scenario(const YamlDocument& doc) {
+  const YAML::Node root = doc.root();
+  doc.require_map(root, "the scenario");
+  doc.allow_keys(root, {"pneuma_scenario", "name", "materials", "supports", "muscles", "loads", "time", "solver", "outputs"}, "the scenario");
+  const YAML::Node version = doc.required(root, "pneuma_scenario", "the scenario");
+  if (doc.as_integer(version, "pneuma_scenario") != 1) doc.fail(version, "pneuma_scenario must be 1");
+  Scenario s;
+  s.name = root["name"] ? doc.as_string(root["name"], "name") : "";
+  const YAML::Node mats = doc.required(root, "materials", "the scenario");
+  doc.require_map(mats, "materials");
+  for (const auto& kv : mats) s.materials.push_back(read_material(doc, kv.first, kv.second));
+  if (s.materials.empty()) doc.fail(mats, "materials: name at least one tissue group");
+  if (root["supports"]) {
+    doc.require_sequence(root["supports"], "supports");
+    std::size_t i = 0;
+    for (const auto& n : root["supports"]) {
+      const std::string what = fmt::format("supports[{}]", i++);
+      doc.require_map(n, what);
+      doc.allow_keys(n, {"set", "tissue", "components"}, what);
+      SupportSpec sp;
+      if (n["set"].IsDefined() == n["tissue"].IsDefined()) doc.fail(n, what + ": give either set (a landmark) or tissue");
+      if (n["set"]) sp.set = doc.as_string(n["set"], what + ".set");
+      else sp.tissue = doc.as_string(n["tissue"], what + ".tissue");
+      if (n["components"]) sp.components = read_components(doc, n["components"], what + ".components");
+      s.supports.push_back(sp);
+    }
+  }
+  if (root["muscles"]) {
+    doc.require_sequence(root["muscles"], "muscles");
+    std::size_t i = 0;
+    for (const auto& n : root["muscles"]) s.muscles.push_back(read_muscle(doc, n, i++));
+  }
+  if (root["loads"]) {
+    doc.require_sequence(root["loads"], "loads");
+    std::size_t i = 0;
+    for (const auto& n : root["loads"]) s.loads.push_back(read_load(doc, n, i++));
+  }
+  if (const YAML::Node t = root["time"]) {
+    doc.require_map(t, "time");
+    doc.allow_keys(t, {"end", "step", "min_step", "max_step", "max_cutbacks", "growth"}, "time");
+    if (t["end"]) s.time.end_time = positive(doc, t["end"], "time.end (s)");
+    if (t["step"]) s.time.initial_step = positive(doc, t["step"], "time.step (s)");
+    if (t["min_step"]) s.time.min_step = positive(doc, t["min_step"], "time.min_step (s)");
+    if (t["max_step"]) s.time.max_step = positive(doc, t["max_step"], "time.max_step (s)");
+    else s.time.max_step = s.time.end_time;
+    if (t["max_cutbacks"]) s.time.max_cutbacks = static_cast<int>(doc.as_integer(t["max_cutbacks"], "time.max_cutbacks"));
+    if (t["growth"]) s.time.growth = positive(doc, t["growth"], "time.growth");
+  } else {
+    s.time.max_step = s.time.end_time;
+  }
+  if (const YAML::Node v = root["solver"]) {
+    doc.require_map(v, "solver");
+    doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search"}, "solver");
+    if (v["linear"]) s.linear = [&] {
+      try {
+        return mechanics::parse_linear_solver(doc.as_string(v["linear"], "solver.linear"), doc.where(v["linear"]) + ": solver.linear");
+      } catch (const UsageError& e) {
+        throw ConfigError(e.what());
+      }
+    }();
+    if (v["max_iterations"]) s.newton.max_iterations = static_cast<int>(doc.as_integer(v["max_iterations"], "solver.max_iterations"));
+    if (v["residual_tol"]) s.newton.residual_tol = positive(doc, v["residual_tol"], "solver.residual_tol");
+    if (v["increment_tol"]) s.newton.increment_tol = positive(doc, v["increment_tol"], "solver.increment_tol");
+    if (v["energy_tol"]) s.newton.energy_tol = positive(doc, v["energy_tol"], "solver.energy_tol");
+    if (v["line_search"]) s.newton.line_search = doc.as_bool(v["line_search"], "solver.line_search");
+  }
+  if (const YAML::Node o = root["outputs"]) {
+    doc.require_map(o, "outputs");
+    doc.allow_keys(o, {"times", "probes"}, "outputs");
+    if (o["times"]) {
+      doc.require_sequence(o["times"], "outputs.times");
+      for (const auto& x : o["times"]) s.time.output_times.push_back(positive(doc, x, "outputs.times (s)"));
+    }
+    if (o["probes"]) s.probes = doc.as_string_list(o["probes"], "outputs.probes");
+  }
+  return s;
+}
+
+}  // namespace pneuma::simulation

@@ -1,0 +1,67 @@
+#pragma once
+// A solve scenario (YAML, `pneuma_scenario: 1`): materials by tissue group, supports and loads
+// by landmark set, muscle groups with their activation, time stepping, solver settings and
+// outputs. docs/solve.md describes every key; read_scenario rejects unknown keys and bad values
+// with the file, line and column.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/yaml_reader.h"
+#include "mechanics/elements/tissue_element.h"
+#include "mechanics/physics/curve.h"
+#include "mechanics/solver/linear_solver.h"
+#include "mechanics/solver/newton.h"
+#include "mechanics/solver/time_stepper.h"
+
+namespace pneuma::simulation {
+
+struct MaterialSpec {
+  std::string group;  // material group of the label schema: bone, cartilage, tendon, intercostal_muscle, ...
+  mechanics::ElementLaw law;
+};
+
+struct SupportSpec {
+  std::string set;     // a landmark node set or face set, or
+  std::string tissue;  // every node of the kept elements of this tissue (label schema name, e.g. vertebra)
+  std::array<bool, 3> components{true, true, true};
+};
+
+struct MuscleSpec {
+  std::string name;
+  std::vector<int> groups;       // model.vtu `group` values (fibres::Muscle): external_intercostal ... diaphragm_crural
+  std::vector<int> interspaces;  // empty: all
+  std::vector<int> sides;        // +1 left, -1 right; empty: both
+  std::vector<int> fragments;    // empty: all
+  std::optional<double> gamma;   // a uniform level; unset: the model's gamma_<group> map
+  std::string gamma_map;         // which gamma_<...> array when gamma is unset
+  mechanics::Curve alpha;
+  bool craniocaudal = false;     // fibres replaced by the craniocaudal direction (thesis §2.2.2)
+};
+
+struct LoadSpec {
+  enum class Kind { Pressure, Force } kind = Kind::Pressure;
+  std::string name;
+  std::string set;
+  double pressure = 0;                                  // MPa (pressure)
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();      // N, total (force)
+  mechanics::Curve curve;
+};
+
+struct Scenario {
+  std::string name;
+  std::vector<MaterialSpec> materials;
+  std::vector<SupportSpec> supports;
+  std::vector<MuscleSpec> muscles;
+  std::vector<LoadSpec> loads;
+  mechanics::TimeSettings time;
+  mechanics::NewtonSettings newton;
+  mechanics::LinearSolverKind linear = mechanics::LinearSolverKind::Automatic;
+  std::vector<std::string> probes;  // landmark points: point_a, rib_left_5_lateral, left_dome_apex, ...
+};
+
+Scenario read_scenario(const YamlDocument& doc);
+
+}  // namespace pneuma::simulation

@@ -1,0 +1,144 @@
+// pneuma-solve: see stages/solve/spec.cpp and docs/solve.md.
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "catalog.h"
+#include "core/atomic_output.h"
+#include "core/log.h"
+#include "io/stage_cli.h"
+#include "io/vtk_mesh_io.h"
+#include "io/yaml_reader.h"
+#include "mechanics/assembly/mechanics_problem.h"
+#include "simulation/model_builder.h"
+#include "simulation/scenario.h"
+
+namespace fs = std::filesystem;
+using namespace pneuma;
+using namespace pneuma::mechanics;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": not valid JSON: " + e.what());
+  }
+}
+
+// One results .vtu: the mechanics mesh with its fields at a converged state.
+void write_step(const simulation::BuiltModel& built, const MechanicsProblem& pb, const MechanicsState& s, double t, const fs::path& file) {
+  meshing::TetMesh m;
+  m.points = built.fe.points;
+  m.tets = built.fe.tets;
+  m.tet_label = built.labels;
+  io::PointFields pf;
+  std::vector<Eigen::Vector3d> u(m.points.size());
+  for (std::size_t v = 0; v < u.size(); ++v) u[v] = s.u.segment<3>(3 * static_cast<Eigen::Index>(v));
+  std::vector<double> p(m.points.size(), 0.0);
+  const auto& pn = pb.pressure_node_ids();
+  for (std::size_t k = 0; k < pn.size(); ++k) p[static_cast<std::size_t>(pn[k])] = s.p(static_cast<Eigen::Index>(k));
+  pf.vectors = {{"displacement", u}};
+  pf.scalars = {{"pressure", p}};
+  pf.ints = {{"model_node", built.model_node}};
+  const ElementFields ef = pb.element_fields(s, t);
+  io::CellFields cf;
+  cf.ints = {{"model_element", built.model_element}};
+  cf.scalars = {{"fibre_stretch", ef.fibre_stretch}, {"active_stress", ef.active_stress}, {"J", ef.J}};
+  cf.tensors = {{"cauchy_stress", ef.cauchy}};
+  io::write_mesh_vtu(m, file, cf, pf);
+}
+
+void run(StageContext& ctx) {
+  const auto t_start = Clock::now();
+  const YamlDocument doc = YamlDocument::load_file(ctx.input("scenario"));
+  const simulation::Scenario sc = simulation::read_scenario(doc);
+  io::CellFields fields;
+  const meshing::TetMesh mesh = io::read_mesh_vtu(ctx.input("model"), &fields);
+  const nlohmann::json landmarks = read_json(ctx.input("landmarks"));
+  simulation::BuiltModel built = simulation::build_model(mesh, fields, landmarks, sc, ctx.input("landmarks").string());
+  for (const auto& n : built.notes) log::info("{}", n);
+  const std::vector<simulation::Probe> probes = built.probes;
+  MechanicsProblem pb(built.fe);
+  log::info("{}: {} nodes, {} elements ({} colours), {} unknowns ({} pressure)", sc.name.empty() ? "scenario" : sc.name, built.fe.points.size(),
+            built.fe.tets.size(), pb.colours(), pb.unknowns(), pb.pressure_nodes());
+  auto solver = make_linear_solver(sc.linear, pb.symmetric() && !pb.has_pressure());
+  log::info("linear solver: {}", solver->name());
+
+  const fs::path results = ctx.output("results");
+  std::vector<std::pair<double, std::string>> written;
+  std::string csv = "time_s,step";
+  for (const auto& p : probes) csv += fmt::format(",{0}_ux_mm,{0}_uy_mm,{0}_uz_mm", p.name);
+  csv += "\n";
+  auto probe_row = [&](double t, int step, const MechanicsState& s) {
+    csv += fmt::format("{:.9g},{}", t, step);
+    for (const auto& p : probes)
+      for (int c = 0; c < 3; ++c) csv += fmt::format(",{:.9g}", s.u(3 * p.node + c));
+    csv += "\n";
+  };
+  MechanicsState state = pb.initial_state();
+  probe_row(0, 0, state);
+  nlohmann::json steps = nlohmann::json::array();
+  StepCallbacks cb;
+  cb.iteration = [&](double t, double dt, const NewtonIteration& it) {
+    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}", t, dt, it.iteration, it.residual_u,
+              it.residual_p, it.increment, it.step);
+  };
+  cb.cutback = [&](double t, double dt, const std::string& why) { log::warn("step to t {:.4g} s (dt {:.3g}) failed, cutting back: {}", t, dt, why); };
+  cb.converged = [&](const StepRecord& r, const MechanicsState& s, bool output) {
+    log::info("step {} converged at t {:.4g} s in {} iterations{}", r.step, r.time, r.iterations, r.cutbacks ? fmt::format(" after {} cut-backs", r.cutbacks) : "");
+    probe_row(r.time, r.step, s);
+    nlohmann::json its = nlohmann::json::array();
+    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}});
+    steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
+    if (output) {
+      const std::string name = fmt::format("step_{:04d}.vtu", r.step);
+      write_step(built, pb, s, r.time, results / name);
+      written.emplace_back(r.time, name);
+    }
+  };
+  const SolveRun run = run_time_steps(pb, state, *solver, sc.time, sc.newton, cb);
+  const double total = std::chrono::duration<double>(Clock::now() - t_start).count();
+  const auto& lt = solver->times();
+  nlohmann::json log = {{"scenario", sc.name},
+                        {"completed", run.completed},
+                        {"last_converged_time_s", run.last_converged_time},
+                        {"nodes", built.fe.points.size()},
+                        {"elements", built.fe.tets.size()},
+                        {"unknowns", pb.unknowns()},
+                        {"pressure_unknowns", pb.pressure_nodes()},
+                        {"linear_solver", solver->name()},
+                        {"time_split_s", {{"assembly", run.newton_times.assembly_s}, {"analyse", lt.analyse_s}, {"factorisation", lt.factorise_s}, {"solve", lt.solve_s}, {"total", total}}},
+                        {"factorisations", lt.factorisations},
+                        {"steps", steps}};
+  if (!run.completed) {
+    log["failure"] = run.failure;
+    // keep the last converged state where a user can look at it: as the last output step
+    if (written.empty() || written.back().first < run.last_converged_time) {
+      const std::string name = "last_converged.vtu";
+      write_step(built, pb, state, run.last_converged_time, results / name);
+      written.emplace_back(run.last_converged_time, name);
+    }
+  }
+  io::write_pvd(results / "results.pvd", written);
+  write_file_atomic(ctx.output("probes"), csv);
+  write_file_atomic(ctx.output("log"), log.dump(1) + "\n");
+  log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
+            lt.factorisations, lt.solve_s, total);
+  if (!run.completed)
+    throw Error("the solve did not finish: " + run.failure +
+                ". The results hold the last converged state. Try a smaller time.step or time.min_step, more solver.max_iterations, "
+                "or a gentler load or activation curve.");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return run_stage(solve_stage_spec(), argc, argv, run); }

@@ -1,0 +1,28 @@
+#include "catalog.h"
+
+namespace pneuma {
+
+const StageSpec& solve_stage_spec() {
+  using K = PortSpec::Kind;
+  static const StageSpec spec{
+      .name = "solve",
+      .version = "1",
+      .summary = "large-deformation quasi-static finite elements: active Hill-type muscle, neo-Hookean bone and cartilage, from a scenario",
+      .inputs =
+          {
+              {.name = "model", .help = "model.vtu from pneuma-fibres (cell data group, fibre, gamma_<muscle>, ...)"},
+              {.name = "landmarks", .help = "landmarks.json from pneuma-fibres (node and face sets named by the scenario)"},
+              {.name = "scenario", .help = "scenario YAML (docs/solve.md; config/scenarios/ holds the thesis's)"},
+          },
+      .outputs =
+          {
+              {.name = "results", .help = "folder: results.pvd and one .vtu per output time (point displacement, pressure; cell fibre_stretch, active_stress, cauchy_stress, J)", .kind = K::Directory},
+              {.name = "probes", .help = "probes.csv: the displacement of each probe landmark at every converged step"},
+              {.name = "log", .help = "solver_log.json: steps, iterations, residuals, cut-backs, time split"},
+          },
+      .params = {},
+  };
+  return spec;
+}
+
+}  // namespace pneuma
