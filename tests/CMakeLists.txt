@@ -102,3 +102,9 @@ pneuma_test(test_fibres_stage WHOLE
   DEPENDS pneuma-fibres pneuma-mesh pneuma-labels)
 target_include_directories(test_fibres_stage PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_fibres_stage PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_solve_stage
+  SOURCES pipeline/solve_stage_test.cpp
+  LIBS pneuma_vtk_io pneuma_anatomy
+  LABELS pipeline
+  DEPENDS pneuma-solve)
+target_include_directories(test_solve_stage PRIVATE ${PROJECT_SOURCE_DIR}/src)

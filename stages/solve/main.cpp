@@ -129,14 +129,25 @@ void run(StageContext& ctx) {
     }
   }
   io::write_pvd(results / "results.pvd", written);
+  if (!run.completed) {
+    // A failed stage commits no output (the driver would take it for done, and a good earlier
+    // result must not be overwritten). The last converged state goes beside the results, in
+    // <results>.failed/, with the probes and the log, for the user to look at.
+    const fs::path failed = fs::path(ctx.final_output("results").string() + ".failed");
+    std::error_code ec;
+    fs::remove_all(failed, ec);
+    fs::create_directories(failed.parent_path(), ec);
+    fs::rename(results, failed, ec);
+    if (ec) fs::copy(results, failed, fs::copy_options::recursive, ec);
+    write_file_atomic(failed / "probes.csv", csv);
+    write_file_atomic(failed / "solver_log.json", log.dump(1) + "\n");
+    throw Error("the solve did not finish: " + run.failure + ". The last converged state (t = " + fmt::format("{:.6g}", run.last_converged_time) +
+                " s) is in " + failed.string() + ". Try a smaller time.step or time.min_step, more solver.max_iterations, or a gentler load or activation curve.");
+  }
   write_file_atomic(ctx.output("probes"), csv);
   write_file_atomic(ctx.output("log"), log.dump(1) + "\n");
   log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
             lt.factorisations, lt.solve_s, total);
-  if (!run.completed)
-    throw Error("the solve did not finish: " + run.failure +
-                ". The results hold the last converged state. Try a smaller time.step or time.min_step, more solver.max_iterations, "
-                "or a gentler load or activation curve.");
 }
 
 }  // namespace

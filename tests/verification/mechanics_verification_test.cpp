@@ -235,3 +235,81 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidual) {
     EXPECT_LT((fd - Kv).cwiseAbs().maxCoeff(), 1e-6 * Kv.cwiseAbs().maxCoeff()) << "direction " << trial;
   }
 }
+
+// Patch test: a distorted mesh (interior nodes moved at random, boundary faces flat) under a
+// uniform traction must take the homogeneous state exactly: every element the same strain.
+// Small load, so the strains are the linear-elastic ones to first order.
+TEST(MechanicsVerification, PatchTestOnADistortedMesh) {
+  auto mesh = test::box_mesh(3, Eigen::Vector3d(9, 9, 9));
+  std::uint32_t seed = 12345;
+  auto rnd = [&] { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / double(1 << 24) - 0.5; };
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const Eigen::Vector3d& u = mesh.unit[v];
+    for (int c = 0; c < 3; ++c)
+      if (u(c) > 1e-9 && u(c) < 1 - 1e-9) mesh.points[v](c) += 1.2 * rnd();  // interior coordinates only: faces stay planar
+  }
+  const double mu = 65.38, lambda = 98.08, s = 1e-4;  // cartilage, 0.1 kPa
+  ElementLaw law;
+  law.neo_hookean = {mu, lambda};
+  FeModel m = block_model(mesh, law);
+  m.tractions.push_back({"pull", mesh.faces_on(0, 1), Eigen::Vector3d(s, 0, 0), Curve::constant(1)});
+  MechanicsProblem pb(std::move(m));
+  MechanicsState st = pb.initial_state();
+  auto solver = make_linear_solver(LinearSolverKind::Cholmod, true);
+  NewtonSettings cfg;
+  cfg.residual_tol = 1e-12;
+  NewtonTimes times;
+  ASSERT_TRUE(newton_solve(pb, st, 1, *solver, cfg, times).converged);
+  // homogeneous: u = (a X, b Y, b Z) at every node, to round-off; a and b the linear-elastic
+  // strains to first order (the finite-strain correction is O(s/E) relative, ~1e-7 here)
+  const int corner = mesh.node(3, 3, 3);
+  const double a = st.u(3 * corner) / 9, b = st.u(3 * corner + 1) / 9;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const Eigen::Vector3d X = mesh.points[v];
+    const Eigen::Vector3d u = st.u.segment<3>(3 * static_cast<Eigen::Index>(v));
+    ASSERT_LT((u - Eigen::Vector3d(a * X.x(), b * X.y(), b * X.z())).norm(), 1e-10 * std::abs(a) * 9) << "node " << v;
+  }
+  const double E = mu * (3 * lambda + 2 * mu) / (lambda + mu), nu = lambda / (2 * (lambda + mu));
+  EXPECT_NEAR(a, s / E, 1e-5 * s / E);
+  EXPECT_NEAR(b, -nu * s / E, 1e-5 * s / E);
+}
+
+// Free contraction: a fibre-aligned incompressible block, free to shorten (symmetry supports
+// only), activated with no load, shortens to the stretch where the active fibre, the passive
+// fibre and the matrix balance: sigma_11(l) = 0 with the uniaxial closed form above. That 1D
+// equation is solved here by bisection, independently of the finite elements.
+TEST(MechanicsVerification, FreeContractionStretch) {
+  const double gamma = 0.5;
+  const HillMuscleParams p;
+  auto sigma = [&](double l) {
+    const double I1 = l * l + 2 / l;
+    const double W1 = p.b * p.c * std::exp(p.b * (I1 - 3));
+    const double Wl = passive_stress(p.passive, l) + p.T0 * gamma * force_length(p.table).value(l);
+    const double pressure = 2 * W1 * (1 / l - I1 / 3) - Wl * l / 3;
+    return l * l * (2 * W1 * (1 - I1 / (3 * l * l)) + 2 * Wl / (3 * l) - pressure / (l * l));
+  };
+  // sigma > 0 (the fibre pulls) at l = 1, < 0 (the matrix pushes back) just above 0.6
+  double lo = 0.61, hi = 1.0;
+  ASSERT_LT(sigma(lo), 0);
+  ASSERT_GT(sigma(hi), 0);
+  for (int i = 0; i < 100; ++i) (sigma(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
+  const double expected = 0.5 * (lo + hi);
+  const double L = 6;
+  const auto mesh = test::box_mesh(2, Eigen::Vector3d(L, L, L));
+  ElementLaw law;
+  law.kind = LawKind::Muscle;
+  law.volumetric = Volumetric::Mixed;
+  FeModel m = block_model(mesh, law);
+  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitX());
+  m.activation_groups = {{"muscle", Curve::ramp(0, 1, 0, 1)}};
+  m.activation_group_of.assign(mesh.tets.size(), 0);
+  m.gamma.assign(mesh.tets.size(), gamma);
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  const SolveRun run = solve(pb, s, 20);
+  ASSERT_TRUE(run.completed) << run.failure;
+  const double l = 1 + s.u(3 * mesh.node(2, 2, 2)) / L;
+  std::cout << "free contraction: stretch " << l << ", from the 1D balance " << expected << "\n";
+  EXPECT_NEAR(l, expected, 1e-7);
+  EXPECT_LT(l, 0.9) << "a real shortening";
+}
