@@ -64,4 +64,45 @@ steps:
       landmarks: fibres/landmarks.json
       pictures: fibres/pictures
 
+  # Thesis chapter 2 on the sample model (config/scenarios/, docs/solve.md): the external and
+  # the internal intercostal of interspace 5 alone, and the external with craniocaudal fibres.
+  solve_external_5:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/ch2_external_interspace5.yaml
+    outputs:
+      results: intercostal/external_5/results
+      probes: intercostal/external_5/probes.csv
+      log: intercostal/external_5/solver_log.json
+      pictures: intercostal/external_5/pictures
+
+  solve_internal_5:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/ch2_internal_interspace5.yaml
+    outputs:
+      results: intercostal/internal_5/results
+      probes: intercostal/internal_5/probes.csv
+      log: intercostal/internal_5/solver_log.json
+      pictures: intercostal/internal_5/pictures
+
+  solve_craniocaudal_5:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/ch2_craniocaudal_interspace5.yaml
+    outputs:
+      results: intercostal/craniocaudal_5/results
+      probes: intercostal/craniocaudal_5/probes.csv
+      log: intercostal/craniocaudal_5/solver_log.json
+      pictures: intercostal/craniocaudal_5/pictures
+
+targets:
+  intercostal: [solve_external_5, solve_internal_5, solve_craniocaudal_5]
+
 default: [labels, mesh, fibres, phantom]

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
-# usage: scripts/bench.sh [NAME...]   names: driver_noop labels mesh (default: all)
+# usage: scripts/bench.sh [NAME...]   names: driver_noop labels mesh solve (default: all)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNEUMA_BUILD_DIR:-$root/build}"
@@ -10,7 +10,7 @@ results="$build/bench-results"
 data="$build/bench-data"
 mkdir -p "$results" "$data"
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh)
+[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve)
 for n in "${names[@]}"; do
   case "$n" in
     driver_noop)
@@ -50,6 +50,34 @@ stage = json.load(open(f"{r}/mesh_sample.json"))["median_s"]
 for name in ("mesh_bare", "mesh_bare_optimised"):
     bare = json.load(open(f"{r}/{name}.json"))["median_s"]
     print(f"pneuma-mesh / {name}: {stage:.2f} s / {bare:.2f} s = {stage / bare:.2f}")
+PY
+      ;;
+    solve)
+      # thesis chapter 2 on the sample model: the external intercostal of interspace 5
+      # (rib cage and intercostals, ~150k unknowns); the split per Newton iteration from the log
+      if [ ! -f "$data/model.vtu" ]; then
+        [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+          --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+        [ -f "$data/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$data/mesh.vtu" -q
+        "$bin/pneuma-fibres" --mesh "$data/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$data/model.vtu" --landmarks "$data/landmarks.json" -q
+      fi
+      rm -rf "$data/solve"
+      "$bin/bench_run_timed" --name solve_external_5 --repeats 1 --goal 60 --json "$results/solve_external_5.json" -- \
+        "$bin/pneuma-solve" --model "$data/model.vtu" --landmarks "$data/landmarks.json" \
+        --scenario "$root/config/scenarios/ch2_external_interspace5.yaml" --results "$data/solve/results" \
+        --probes "$data/solve/probes.csv" --log "$data/solve/solver_log.json" -q
+      /usr/bin/python3 - "$data/solve/solver_log.json" "$results/solve_split.json" <<'PY'
+import json, sys
+log = json.load(open(sys.argv[1]))
+t = log["time_split_s"]
+its = sum(len(s["iterations"]) for s in log["steps"])
+per = {k: t[k] / its for k in ("assembly", "factorisation", "solve")}
+share = t["assembly"] / (t["assembly"] + t["factorisation"] + t["solve"])
+out = {"unknowns": log["unknowns"], "pressure_unknowns": log["pressure_unknowns"], "steps": len(log["steps"]), "iterations": its,
+       "per_iteration_s": per, "assembly_share": share, "total_s": t["total"], "linear_solver": log["linear_solver"]}
+json.dump(out, open(sys.argv[2], "w"), indent=1)
+print(f"solve: {log['unknowns']} unknowns, {its} Newton iterations in {len(log['steps'])} steps, {t['total']:.1f} s")
+print(f"  per iteration: assembly {per['assembly']:.2f} s, factorisation {per['factorisation']:.2f} s, solve {per['solve']:.2f} s; assembly share {100 * share:.0f} % (goal <= 25 %)")
 PY
       ;;
     *) echo "unknown benchmark $n" >&2; exit 2 ;;

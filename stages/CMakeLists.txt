@@ -21,4 +21,4 @@ pneuma_stage(phantom SOURCES phantom/main.cpp LIBS pneuma_anatomy pneuma_imaging
 pneuma_stage(labels SOURCES labels/main.cpp LIBS pneuma_completion pneuma_imaging pneuma_render)
 pneuma_stage(mesh SOURCES mesh/main.cpp mesh/mesh_gates.cpp mesh/mesh_setup.cpp LIBS pneuma_tissue_mesh pneuma_vtk_io pneuma_imaging pneuma_render_vtk)
 pneuma_stage(fibres SOURCES fibres/main.cpp LIBS pneuma_fibres pneuma_meshing pneuma_vtk_io pneuma_render_vtk pneuma_imaging)
-pneuma_stage(solve SOURCES solve/main.cpp LIBS pneuma_simulation pneuma_vtk_io)
+pneuma_stage(solve SOURCES solve/main.cpp LIBS pneuma_simulation pneuma_vtk_io pneuma_meshing pneuma_render_vtk)

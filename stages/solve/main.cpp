@@ -12,7 +12,11 @@
 #include "io/stage_cli.h"
 #include "io/vtk_mesh_io.h"
 #include "io/yaml_reader.h"
+#include "anatomy/label_colours.h"
+#include "anatomy/label_schema.h"
 #include "mechanics/assembly/mechanics_problem.h"
+#include "meshing/mesh_topology.h"
+#include "render/mesh_render.h"
 #include "simulation/model_builder.h"
 #include "simulation/scenario.h"
 
@@ -55,6 +59,32 @@ void write_step(const simulation::BuiltModel& built, const MechanicsProblem& pb,
   cf.scalars = {{"fibre_stretch", ef.fibre_stretch}, {"active_stress", ef.active_stress}, {"J", ef.J}};
   cf.tensors = {{"cauchy_stress", ef.cauchy}};
   io::write_mesh_vtu(m, file, cf, pf);
+}
+
+// The bones and cartilages at rest and at the final state, displacements amplified so the
+// largest reads as 10 mm: the motion a number table hides.
+void write_pictures(const simulation::BuiltModel& built, const MechanicsState& s, const fs::path& dir) {
+  meshing::TetMesh m;
+  m.points = built.fe.points;
+  m.tets = built.fe.tets;
+  m.tet_label = built.labels;
+  meshing::rebuild_interface_triangles(m, meshing::face_neighbours(m));
+  double umax = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) umax = std::max(umax, s.u.segment<3>(3 * static_cast<Eigen::Index>(v)).norm());
+  const double k = umax > 0 ? 10 / umax : 1;
+  const auto show = [](int l) {
+    const auto d = schema::describe(static_cast<std::uint8_t>(l));
+    return d && (schema::is_bone(static_cast<std::uint8_t>(l)) || d->tissue == schema::Tissue::CostalCartilage);
+  };
+  const auto palette = [](int l) { return schema::tissue_colour(l); };
+  const render::Camera front{{0, -1, 0}, {0, 0, 1}}, left{{1, 0, 0}, {0, 0, 1}};
+  render::render_mesh_surfaces({m.points, m.tets, m.tet_label, m.triangles, m.triangle_labels}, show, palette,
+                               {{front, dir / "rest_front.png"}, {left, dir / "rest_left.png"}});
+  std::vector<Eigen::Vector3d> deformed = m.points;
+  for (std::size_t v = 0; v < deformed.size(); ++v) deformed[v] += k * s.u.segment<3>(3 * static_cast<Eigen::Index>(v));
+  render::render_mesh_surfaces({deformed, m.tets, m.tet_label, m.triangles, m.triangle_labels}, show, palette,
+                               {{front, dir / fmt::format("deformed_x{:.0f}_front.png", k)}, {left, dir / fmt::format("deformed_x{:.0f}_left.png", k)}});
+  log::info("pictures: largest displacement {:.3g} mm, drawn x{:.0f}", umax, k);
 }
 
 void run(StageContext& ctx) {
@@ -146,6 +176,7 @@ void run(StageContext& ctx) {
   }
   write_file_atomic(ctx.output("probes"), csv);
   write_file_atomic(ctx.output("log"), log.dump(1) + "\n");
+  if (ctx.has_output("pictures")) write_pictures(built, state, ctx.output("pictures"));
   log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
             lt.factorisations, lt.solve_s, total);
 }

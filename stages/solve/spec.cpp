@@ -19,6 +19,7 @@ const StageSpec& solve_stage_spec() {
               {.name = "results", .help = "folder: results.pvd and one .vtu per output time (point displacement, pressure; cell fibre_stretch, active_stress, cauchy_stress, J)", .kind = K::Directory},
               {.name = "probes", .help = "probes.csv: the displacement of each probe landmark at every converged step"},
               {.name = "log", .help = "solver_log.json: steps, iterations, residuals, cut-backs, time split"},
+              {.name = "pictures", .help = "folder of PNGs: the bones and cartilages at rest and deformed at the end (displacements amplified), front and left", .kind = K::Directory, .required = false},
           },
       .params = {},
   };
