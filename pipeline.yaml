@@ -65,7 +65,8 @@ steps:
       pictures: fibres/pictures
 
   # Thesis chapter 2 on the sample model (config/scenarios/, docs/solve.md): the external and
-  # the internal intercostal of interspace 5 alone, and the external with craniocaudal fibres.
+  # the internal intercostal of interspace 5 alone, the external with craniocaudal fibres, and
+  # all inspiratory / all expiratory intercostals together.
   solve_external_5:
     stage: solve
     inputs:
@@ -102,7 +103,31 @@ steps:
       log: intercostal/craniocaudal_5/solver_log.json
       pictures: intercostal/craniocaudal_5/pictures
 
+  solve_all_inspiratory:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/ch2_all_inspiratory.yaml
+    outputs:
+      results: intercostal/all_inspiratory/results
+      probes: intercostal/all_inspiratory/probes.csv
+      log: intercostal/all_inspiratory/solver_log.json
+      pictures: intercostal/all_inspiratory/pictures
+
+  solve_all_expiratory:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/ch2_all_expiratory.yaml
+    outputs:
+      results: intercostal/all_expiratory/results
+      probes: intercostal/all_expiratory/probes.csv
+      log: intercostal/all_expiratory/solver_log.json
+      pictures: intercostal/all_expiratory/pictures
+
 targets:
-  intercostal: [solve_external_5, solve_internal_5, solve_craniocaudal_5]
+  intercostal: [solve_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
 
 default: [labels, mesh, fibres, phantom]

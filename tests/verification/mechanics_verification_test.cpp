@@ -77,6 +77,30 @@ TEST(MechanicsVerification, NeoHookeanUniaxialTensionUnderFollowerTraction) {
   EXPECT_GT(l1, 1.2);  // a finite strain, not the linear regime
 }
 
+// Incompressible neo-Hookean (mixed u-p, J = 1 exactly) in uniaxial tension: sigma = mu (l^2 - 1/l).
+TEST(MechanicsVerification, IncompressibleNeoHookeanUniaxialTension) {
+  const double L = 10, mu = 0.5;
+  const auto mesh = test::box_mesh(3, Eigen::Vector3d(L, L, L));
+  ElementLaw law;
+  law.neo_hookean = {mu, 0};
+  law.volumetric = Volumetric::Mixed;
+  FeModel m = block_model(mesh, law);
+  const double sigma = 0.6;  // MPa
+  m.pressures.push_back({"pull", mesh.faces_on(0, 1), -sigma, Curve::ramp(0, 1, 0, 1)});
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  const SolveRun run = solve(pb, s, 5);
+  ASSERT_TRUE(run.completed) << run.failure;
+  const int corner = mesh.node(3, 3, 3);
+  const double l = 1 + s.u(3 * corner) / L, l2 = 1 + s.u(3 * corner + 1) / L;
+  EXPECT_NEAR(l * l2 * l2, 1, 1e-9) << "incompressible";
+  EXPECT_NEAR(mu * (l * l - 1 / l), sigma, 1e-8 * sigma);
+  EXPECT_GT(l, 1.3);
+  // lateral traction free: p = mu (C22 - I1/3) = mu (1/l - (l^2 + 2/l)/3)
+  const double p = mu * (1 / l - (l * l + 2 / l) / 3);
+  for (Eigen::Index i = 0; i < s.p.size(); ++i) ASSERT_NEAR(s.p(i), p, 1e-8 * std::abs(p));
+}
+
 // Incompressible Hill muscle stretched along its fibres (mixed u-p, J = 1 exactly):
 //   p = 2 W1 (1/l - I1/3) - W' l / 3,  S11 = 2 W1 (1 - I1/(3 l^2)) + 2 W'/(3 l) - p / l^2,  sigma = l^2 S11
 // with W1 = b c exp(b (I1 - 3)), I1 = l^2 + 2/l, W' = T_PE(l) + T0 a f_CE(l).

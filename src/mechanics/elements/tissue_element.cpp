@@ -19,7 +19,8 @@ ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref
   }
   StressTangent m;
   if (law.kind == LawKind::NeoHookean) {
-    m = neo_hookean(law.neo_hookean, C);
+    // incompressible (mixed or penalty): the isochoric part, the volume left to the pressure
+    m = law.volumetric == Volumetric::Compressible ? neo_hookean(law.neo_hookean, C) : isochoric_neo_hookean(law.neo_hookean, C);
   } else {
     const MuscleState ms = hill_muscle(law.muscle, C, s.fibre, s.activation);
     m = ms.response;

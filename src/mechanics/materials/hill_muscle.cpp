@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include "core/error.h"
+#include "mechanics/materials/modified_invariant.h"
 
 namespace pneuma::mechanics {
 
@@ -18,26 +19,6 @@ void check(const HillMuscleParams& p, const std::string& where) {
   if (!std::isfinite(p.passive.a) || p.passive.a < 0) bad("a", p.passive.a, ">= 0");
   if (!std::isfinite(p.passive.A) || p.passive.A < 0) bad("A", p.passive.A, ">= 0 MPa");
 }
-
-namespace {
-
-// d Ibar/dC and d2 Ibar/dC dC for Ibar = J^-2/3 I, I = A : C (A = identity for I1, N (x) N for I4).
-struct ModifiedInvariant {
-  double value;
-  Eigen::Matrix3d first;
-  Mat6 second;
-};
-
-ModifiedInvariant modified_invariant(const Eigen::Matrix3d& A, const Eigen::Matrix3d& C, const Eigen::Matrix3d& Ci, double J23) {
-  const double I = (A.array() * C.array()).sum();
-  ModifiedInvariant m;
-  m.value = J23 * I;
-  m.first = J23 * (A - I / 3 * Ci);
-  m.second = J23 * (-(dyad(A, Ci) + dyad(Ci, A)) / 3 + I / 9 * dyad(Ci, Ci) + I / 3 * symmetric_product(Ci));
-  return m;
-}
-
-}  // namespace
 
 MuscleState hill_muscle(const HillMuscleParams& p, const Eigen::Matrix3d& C, const Eigen::Vector3d& N, double activation) {
   const Eigen::Matrix3d Ci = C.inverse();

@@ -22,4 +22,8 @@ void check(const NeoHookeanParams& p, const std::string& where);
 // C: the right Cauchy-Green tensor, det C > 0.
 StressTangent neo_hookean(const NeoHookeanParams& p, const Eigen::Matrix3d& C);
 
+// The isochoric part alone, W = mu/2 (I1bar - 3), for an incompressible neo-Hookean solid under
+// the mixed formulation (lambda unused): S = mu J^-2/3 (I - I1/3 C^-1), C = 2 mu d2I1bar/dC dC.
+StressTangent isochoric_neo_hookean(const NeoHookeanParams& p, const Eigen::Matrix3d& C);
+
 }  // namespace pneuma::mechanics

@@ -32,6 +32,16 @@ TEST(NeoHookean, StressAndTangentAreTheDerivatives) {
   }
 }
 
+TEST(NeoHookean, IsochoricStressAndTangentAreTheDerivatives) {
+  const NeoHookeanParams p{0.5, 0};
+  for (double scale : {0.0, 0.5, 1.5}) {
+    const Eigen::Matrix3d F = test::sample_deformation(scale);
+    const auto [es, ec] = test::material_fd_errors([&](const Eigen::Matrix3d& C) { return isochoric_neo_hookean(p, C); }, F.transpose() * F);
+    EXPECT_LT(es, kFdTol) << "scale " << scale;
+    EXPECT_LT(ec, kFdTol) << "scale " << scale;
+  }
+}
+
 TEST(NeoHookean, IsLinearElasticAtSmallStrain) {
   const NeoHookeanParams p{65.38, 98.08};  // cartilage
   const auto r = neo_hookean(p, Eigen::Matrix3d::Identity());
