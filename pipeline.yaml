@@ -127,7 +127,186 @@ steps:
       log: intercostal/all_expiratory/solver_log.json
       pictures: intercostal/all_expiratory/pictures
 
+  # Thesis §2.2.3, the fragment sweeps: each layer's fragment k (1 dorsal .. 8 ventral) alone.
+  # Generated, with their scenarios, by scripts/make-fragment-scenarios.py (target: fragments).
+  solve_external_f1:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f1.yaml
+    outputs:
+      results: intercostal/fragments/external_f1/results
+      probes: intercostal/fragments/external_f1/probes.csv
+      log: intercostal/fragments/external_f1/solver_log.json
+
+  solve_external_f2:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f2.yaml
+    outputs:
+      results: intercostal/fragments/external_f2/results
+      probes: intercostal/fragments/external_f2/probes.csv
+      log: intercostal/fragments/external_f2/solver_log.json
+
+  solve_external_f3:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f3.yaml
+    outputs:
+      results: intercostal/fragments/external_f3/results
+      probes: intercostal/fragments/external_f3/probes.csv
+      log: intercostal/fragments/external_f3/solver_log.json
+
+  solve_external_f4:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f4.yaml
+    outputs:
+      results: intercostal/fragments/external_f4/results
+      probes: intercostal/fragments/external_f4/probes.csv
+      log: intercostal/fragments/external_f4/solver_log.json
+
+  solve_external_f5:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f5.yaml
+    outputs:
+      results: intercostal/fragments/external_f5/results
+      probes: intercostal/fragments/external_f5/probes.csv
+      log: intercostal/fragments/external_f5/solver_log.json
+
+  solve_external_f6:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f6.yaml
+    outputs:
+      results: intercostal/fragments/external_f6/results
+      probes: intercostal/fragments/external_f6/probes.csv
+      log: intercostal/fragments/external_f6/solver_log.json
+
+  solve_external_f7:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f7.yaml
+    outputs:
+      results: intercostal/fragments/external_f7/results
+      probes: intercostal/fragments/external_f7/probes.csv
+      log: intercostal/fragments/external_f7/solver_log.json
+
+  solve_external_f8:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/external_f8.yaml
+    outputs:
+      results: intercostal/fragments/external_f8/results
+      probes: intercostal/fragments/external_f8/probes.csv
+      log: intercostal/fragments/external_f8/solver_log.json
+
+  solve_internal_f1:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f1.yaml
+    outputs:
+      results: intercostal/fragments/internal_f1/results
+      probes: intercostal/fragments/internal_f1/probes.csv
+      log: intercostal/fragments/internal_f1/solver_log.json
+
+  solve_internal_f2:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f2.yaml
+    outputs:
+      results: intercostal/fragments/internal_f2/results
+      probes: intercostal/fragments/internal_f2/probes.csv
+      log: intercostal/fragments/internal_f2/solver_log.json
+
+  solve_internal_f3:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f3.yaml
+    outputs:
+      results: intercostal/fragments/internal_f3/results
+      probes: intercostal/fragments/internal_f3/probes.csv
+      log: intercostal/fragments/internal_f3/solver_log.json
+
+  solve_internal_f4:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f4.yaml
+    outputs:
+      results: intercostal/fragments/internal_f4/results
+      probes: intercostal/fragments/internal_f4/probes.csv
+      log: intercostal/fragments/internal_f4/solver_log.json
+
+  solve_internal_f5:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f5.yaml
+    outputs:
+      results: intercostal/fragments/internal_f5/results
+      probes: intercostal/fragments/internal_f5/probes.csv
+      log: intercostal/fragments/internal_f5/solver_log.json
+
+  solve_internal_f6:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f6.yaml
+    outputs:
+      results: intercostal/fragments/internal_f6/results
+      probes: intercostal/fragments/internal_f6/probes.csv
+      log: intercostal/fragments/internal_f6/solver_log.json
+
+  solve_internal_f7:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f7.yaml
+    outputs:
+      results: intercostal/fragments/internal_f7/results
+      probes: intercostal/fragments/internal_f7/probes.csv
+      log: intercostal/fragments/internal_f7/solver_log.json
+
+  solve_internal_f8:
+    stage: solve
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/fragments/internal_f8.yaml
+    outputs:
+      results: intercostal/fragments/internal_f8/results
+      probes: intercostal/fragments/internal_f8/probes.csv
+      log: intercostal/fragments/internal_f8/solver_log.json
+
 targets:
   intercostal: [solve_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
+  fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8]
 
 default: [labels, mesh, fibres, phantom]
