@@ -149,8 +149,17 @@ void run(StageContext& ctx) {
                         {"time_split_s", {{"assembly", run.newton_times.assembly_s}, {"analyse", lt.analyse_s}, {"factorisation", lt.factorise_s}, {"solve", lt.solve_s}, {"total", total}}},
                         {"factorisations", lt.factorisations},
                         {"steps", steps}};
+  std::string failure = run.failure;
+  if (run.bad_element >= 0) {
+    // say where, in the user's terms: the element's tissue and position, and its id in model.vtu
+    const auto e = static_cast<std::size_t>(run.bad_element);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int v : built.fe.tets[e]) c += built.fe.points[static_cast<std::size_t>(v)] / 4;
+    failure += fmt::format(" (model.vtu element {}, {}, at {:.1f}, {:.1f}, {:.1f} mm)", built.model_element[e],
+                           schema::label_name(static_cast<std::uint8_t>(built.labels[e])), c.x(), c.y(), c.z());
+  }
   if (!run.completed) {
-    log["failure"] = run.failure;
+    log["failure"] = failure;
     // keep the last converged state where a user can look at it: as the last output step
     if (written.empty() || written.back().first < run.last_converged_time) {
       const std::string name = "last_converged.vtu";
@@ -171,7 +180,7 @@ void run(StageContext& ctx) {
     if (ec) fs::copy(results, failed, fs::copy_options::recursive, ec);
     write_file_atomic(failed / "probes.csv", csv);
     write_file_atomic(failed / "solver_log.json", log.dump(1) + "\n");
-    throw Error("the solve did not finish: " + run.failure + ". The last converged state (t = " + fmt::format("{:.6g}", run.last_converged_time) +
+    throw Error("the solve did not finish: " + failure + ". The last converged state (t = " + fmt::format("{:.6g}", run.last_converged_time) +
                 " s) is in " + failed.string() + ". Try a smaller time.step or time.min_step, more solver.max_iterations, or a gentler load or activation curve.");
   }
   write_file_atomic(ctx.output("probes"), csv);

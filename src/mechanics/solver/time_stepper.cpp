@@ -32,7 +32,7 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
       if (cb.cutback) cb.cutback(t + h, h, nr.failure);
       if (cutbacks > cfg.max_cutbacks || h / 2 < cfg.min_step) {
         run.failure = fmt::format("gave up at t = {:.6g} s (step {:.3g} s) after {} cut-backs in a row: {}", t + h, h, cutbacks - 1, nr.failure);
-        if (nr.bad_element >= 0) run.failure += fmt::format(" [element {}]", nr.bad_element);
+        run.bad_element = nr.bad_element;
         run.last_converged_time = t;
         return run;
       }

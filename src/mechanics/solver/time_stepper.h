@@ -34,6 +34,7 @@ struct SolveRun {
   bool completed = false;
   double last_converged_time = 0;
   std::string failure;  // where and why, when not completed
+  int bad_element = -1; // the element that inverted or went non-finite, if that was why
   std::vector<StepRecord> steps;
   NewtonTimes newton_times;
 };
