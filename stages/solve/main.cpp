@@ -160,12 +160,15 @@ void run(StageContext& ctx) {
   }
   if (!run.completed) {
     log["failure"] = failure;
-    // keep the last converged state where a user can look at it: as the last output step
+    // keep the last converged state where a user can look at it: as the last output step;
+    // and the failed step's last iterate (not in the .pvd: it is no solution), to see where
+    // the displacements ran away
     if (written.empty() || written.back().first < run.last_converged_time) {
       const std::string name = "last_converged.vtu";
       write_step(built, pb, state, run.last_converged_time, results / name);
       written.emplace_back(run.last_converged_time, name);
     }
+    if (run.failed_iterate.u.size() == state.u.size()) write_step(built, pb, run.failed_iterate, run.last_converged_time, results / "failed_iterate.vtu");
   }
   io::write_pvd(results / "results.pvd", written);
   if (!run.completed) {

@@ -33,6 +33,7 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
       if (cutbacks > cfg.max_cutbacks || h / 2 < cfg.min_step) {
         run.failure = fmt::format("gave up at t = {:.6g} s (step {:.3g} s) after {} cut-backs in a row: {}", t + h, h, cutbacks - 1, nr.failure);
         run.bad_element = nr.bad_element;
+        run.failed_iterate = std::move(trial);
         run.last_converged_time = t;
         return run;
       }

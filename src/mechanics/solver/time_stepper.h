@@ -35,6 +35,7 @@ struct SolveRun {
   double last_converged_time = 0;
   std::string failure;  // where and why, when not completed
   int bad_element = -1; // the element that inverted or went non-finite, if that was why
+  MechanicsState failed_iterate;  // the last Newton iterate of the step that failed: where it went wrong
   std::vector<StepRecord> steps;
   NewtonTimes newton_times;
 };
