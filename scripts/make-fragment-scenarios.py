@@ -27,7 +27,7 @@ muscles:
     fragments: [{k}]
     gamma: 0.5
     alpha: [[0, 0], [1, 1]]
-time: {{end: 1, step: 0.5, max_step: 0.5}}
+time: {{end: 1, step: 0.25, max_step: 0.5}}
 outputs:
   probes: [{probes}]
 """

@@ -21,7 +21,7 @@ muscles:
     interspaces: [5]
     gamma: 0.5
     alpha: [[0, 0], [1, 1]]
-time: {end: 1, step: 0.5, max_step: 0.5}
+time: {end: 1, step: 0.25, max_step: 0.5}
 outputs:
   times: [0.5, 1]
   probes: [point_a, rib_left_5_lateral, rib_left_6_lateral, rib_right_5_lateral, rib_right_6_lateral]

@@ -16,6 +16,6 @@ muscles:
     fragments: [7]
     gamma: 0.5
     alpha: [[0, 0], [1, 1]]
-time: {end: 1, step: 0.5, max_step: 0.5}
+time: {end: 1, step: 0.25, max_step: 0.5}
 outputs:
   probes: [point_a, rib_left_1_lateral, rib_right_1_lateral, rib_left_2_lateral, rib_right_2_lateral, rib_left_3_lateral, rib_right_3_lateral, rib_left_4_lateral, rib_right_4_lateral, rib_left_5_lateral, rib_right_5_lateral, rib_left_6_lateral, rib_right_6_lateral, rib_left_7_lateral, rib_right_7_lateral, rib_left_8_lateral, rib_right_8_lateral, rib_left_9_lateral, rib_right_9_lateral, rib_left_10_lateral, rib_right_10_lateral]
