@@ -41,8 +41,8 @@ nlohmann::json read_json(const fs::path& file) {
 // One results .vtu: the mechanics mesh with its fields at a converged state.
 void write_step(const simulation::BuiltModel& built, const MechanicsProblem& pb, const MechanicsState& s, double t, const fs::path& file) {
   meshing::TetMesh m;
-  m.points = built.fe.points;
-  m.tets = built.fe.tets;
+  m.points = pb.model().points;
+  m.tets = pb.model().tets;
   m.tet_label = built.labels;
   io::PointFields pf;
   std::vector<Eigen::Vector3d> u(m.points.size());
@@ -63,10 +63,10 @@ void write_step(const simulation::BuiltModel& built, const MechanicsProblem& pb,
 
 // The bones and cartilages at rest and at the final state, displacements amplified so the
 // largest reads as 10 mm: the motion a number table hides.
-void write_pictures(const simulation::BuiltModel& built, const MechanicsState& s, const fs::path& dir) {
+void write_pictures(const simulation::BuiltModel& built, const MechanicsProblem& pb, const MechanicsState& s, const fs::path& dir) {
   meshing::TetMesh m;
-  m.points = built.fe.points;
-  m.tets = built.fe.tets;
+  m.points = pb.model().points;
+  m.tets = pb.model().tets;
   m.tet_label = built.labels;
   meshing::rebuild_interface_triangles(m, meshing::face_neighbours(m));
   double umax = 0;
@@ -96,10 +96,10 @@ void run(StageContext& ctx) {
   const nlohmann::json landmarks = read_json(ctx.input("landmarks"));
   simulation::BuiltModel built = simulation::build_model(mesh, fields, landmarks, sc, ctx.input("landmarks").string());
   for (const auto& n : built.notes) log::info("{}", n);
-  const std::vector<simulation::Probe> probes = built.probes;
-  MechanicsProblem pb(built.fe);
-  log::info("{}: {} nodes, {} elements ({} colours), {} unknowns ({} pressure)", sc.name.empty() ? "scenario" : sc.name, built.fe.points.size(),
-            built.fe.tets.size(), pb.colours(), pb.unknowns(), pb.pressure_nodes());
+  const std::vector<simulation::Probe>& probes = built.probes;
+  MechanicsProblem pb(std::move(built.fe));  // built.fe is pb.model() from here
+  log::info("{}: {} nodes, {} elements ({} colours), {} unknowns ({} pressure)", sc.name.empty() ? "scenario" : sc.name, pb.model().points.size(),
+            pb.model().tets.size(), pb.colours(), pb.unknowns(), pb.pressure_nodes());
   auto solver = make_linear_solver(sc.linear, pb.symmetric() && !pb.has_pressure());
   log::info("linear solver: {}", solver->name());
 
@@ -141,8 +141,8 @@ void run(StageContext& ctx) {
   nlohmann::json log = {{"scenario", sc.name},
                         {"completed", run.completed},
                         {"last_converged_time_s", run.last_converged_time},
-                        {"nodes", built.fe.points.size()},
-                        {"elements", built.fe.tets.size()},
+                        {"nodes", pb.model().points.size()},
+                        {"elements", pb.model().tets.size()},
                         {"unknowns", pb.unknowns()},
                         {"pressure_unknowns", pb.pressure_nodes()},
                         {"linear_solver", solver->name()},
@@ -154,7 +154,7 @@ void run(StageContext& ctx) {
     // say where, in the user's terms: the element's tissue and position, and its id in model.vtu
     const auto e = static_cast<std::size_t>(run.bad_element);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int v : built.fe.tets[e]) c += built.fe.points[static_cast<std::size_t>(v)] / 4;
+    for (int v : pb.model().tets[e]) c += pb.model().points[static_cast<std::size_t>(v)] / 4;
     failure += fmt::format(" (model.vtu element {}, {}, at {:.1f}, {:.1f}, {:.1f} mm)", built.model_element[e],
                            schema::label_name(static_cast<std::uint8_t>(built.labels[e])), c.x(), c.y(), c.z());
   }
@@ -188,7 +188,7 @@ void run(StageContext& ctx) {
   }
   write_file_atomic(ctx.output("probes"), csv);
   write_file_atomic(ctx.output("log"), log.dump(1) + "\n");
-  if (ctx.has_output("pictures")) write_pictures(built, state, ctx.output("pictures"));
+  if (ctx.has_output("pictures")) write_pictures(built, pb, state, ctx.output("pictures"));
   log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
             lt.factorisations, lt.solve_s, total);
 }

@@ -117,7 +117,7 @@ TEST(SolveStage, RunsAScenarioAndWritesItsOutputs) {
   EXPECT_EQ(log["linear_solver"], "umfpack");
   const auto vtu = io::read_mesh_vtu(last_step(out / "results"));
   EXPECT_EQ(vtu.tets.size(), 16u * 6u);
-  EXPECT_EQ(test::read_text(out / "results" / "results.pvd").find("nan"), std::string::npos);
+  EXPECT_EQ(test::read_text(out / "probes.csv").find("nan"), std::string::npos);
 }
 
 TEST(SolveStage, SameInputsGiveTheSameBytes) {

@@ -37,6 +37,33 @@ FeModel block_model(const test::StructuredMesh& mesh, const ElementLaw& law) {
   return m;
 }
 
+// Both x faces held in every component (isometric ends).
+FeModel clamped_model(const test::StructuredMesh& mesh, const ElementLaw& law) {
+  FeModel m;
+  m.points = mesh.points;
+  m.tets = mesh.tets;
+  m.laws = {law};
+  m.law_of.assign(mesh.tets.size(), 0);
+  m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
+  m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
+  return m;
+}
+
+ElementLaw mixed_muscle() {
+  ElementLaw law;
+  law.kind = LawKind::Muscle;
+  law.volumetric = Volumetric::Mixed;
+  return law;
+}
+
+// Every element one muscle group: fibre, level gamma, alpha(t).
+void activate(FeModel& m, const Eigen::Vector3d& fibre, double gamma, const Curve& alpha) {
+  m.fibre.assign(m.tets.size(), fibre);
+  m.activation_groups = {{"muscle", alpha}};
+  m.activation_group_of.assign(m.tets.size(), 0);
+  m.gamma.assign(m.tets.size(), gamma);
+}
+
 SolveRun solve(const MechanicsProblem& pb, MechanicsState& s, double steps) {
   auto solver = make_linear_solver(LinearSolverKind::Automatic, pb.symmetric() && !pb.has_pressure());
   TimeSettings time;
@@ -108,16 +135,10 @@ TEST(MechanicsVerification, IncompressibleMuscleUniaxialAlongTheFibre) {
   for (double activation : {0.0, 0.5}) {
     const double L = 8;
     const auto mesh = test::box_mesh(3, Eigen::Vector3d(L, L, L));
-    ElementLaw law;
-    law.kind = LawKind::Muscle;
-    law.volumetric = Volumetric::Mixed;
-    FeModel m = block_model(mesh, law);
-    m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitX());
+    FeModel m = block_model(mesh, mixed_muscle());
     // the traction first (t = 0 to 0.5), then the activation (0.5 to 1): activated against no
     // load, a free muscle would shorten to the end of f_CE's range
-    m.activation_groups = {{"muscle", Curve::ramp(0.5, 1, 0, 1)}};
-    m.activation_group_of.assign(mesh.tets.size(), 0);
-    m.gamma.assign(mesh.tets.size(), activation);
+    activate(m, Eigen::Vector3d::UnitX(), activation, Curve::ramp(0.5, 1, 0, 1));
     const double sigma = 0.12;  // MPa
     m.pressures.push_back({"pull", mesh.faces_on(0, 1), -sigma, Curve::ramp(0, 0.5, 0, 1)});
     MechanicsProblem pb(std::move(m));
@@ -144,21 +165,9 @@ TEST(MechanicsVerification, IncompressibleMuscleUniaxialAlongTheFibre) {
 TEST(MechanicsVerification, IsometricContractionForce) {
   const double L = 6;
   const auto mesh = test::box_mesh(2, Eigen::Vector3d(L, L, L));
-  ElementLaw law;
-  law.kind = LawKind::Muscle;
-  law.volumetric = Volumetric::Mixed;
-  FeModel m;
-  m.points = mesh.points;
-  m.tets = mesh.tets;
-  m.laws = {law};
-  m.law_of.assign(mesh.tets.size(), 0);
-  m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
-  m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
-  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitX());
-  m.activation_groups = {{"muscle", Curve::ramp(0, 1, 0, 1)}};
-  m.activation_group_of.assign(mesh.tets.size(), 0);
+  FeModel m = clamped_model(mesh, mixed_muscle());
   const double gamma = 0.5;
-  m.gamma.assign(mesh.tets.size(), gamma);
+  activate(m, Eigen::Vector3d::UnitX(), gamma, Curve::ramp(0, 1, 0, 1));
   MechanicsProblem pb(std::move(m));
   MechanicsState s = pb.initial_state();
   const SolveRun run = solve(pb, s, 2);
@@ -176,20 +185,8 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
   // both ends clamped, fibres oblique, activated and pulled sideways: a non-homogeneous state
   // that exercises every term of the tangent (matrix, active fibre, pressure, follower load)
   const auto mesh = test::box_mesh(3, Eigen::Vector3d(10, 10, 10));
-  ElementLaw law;
-  law.kind = LawKind::Muscle;
-  law.volumetric = Volumetric::Mixed;
-  FeModel m;
-  m.points = mesh.points;
-  m.tets = mesh.tets;
-  m.laws = {law};
-  m.law_of.assign(mesh.tets.size(), 0);
-  m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
-  m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
-  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d(1, 1, 0).normalized());
-  m.activation_groups = {{"muscle", Curve::ramp(0, 1, 0, 1)}};
-  m.activation_group_of.assign(mesh.tets.size(), 0);
-  m.gamma.assign(mesh.tets.size(), 0.3);
+  FeModel m = clamped_model(mesh, mixed_muscle());
+  activate(m, Eigen::Vector3d(1, 1, 0).normalized(), 0.3, Curve::ramp(0, 1, 0, 1));
   m.pressures.push_back({"pull", mesh.faces_on(1, 1), -0.005, Curve::ramp(0, 1, 0, 1)});
   MechanicsProblem pb(std::move(m));
   MechanicsState s = pb.initial_state();
@@ -225,18 +222,13 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
 // differences of the assembled residual, along random directions at a deformed state.
 TEST(MechanicsVerification, AssembledTangentMatchesTheResidual) {
   const auto mesh = test::box_mesh(2, Eigen::Vector3d(10, 8, 6));
-  ElementLaw muscle;
-  muscle.kind = LawKind::Muscle;
-  muscle.volumetric = Volumetric::Mixed;
+  const ElementLaw muscle = mixed_muscle();
   ElementLaw bone;
   bone.neo_hookean = {5.18, 10.05};
   FeModel m = block_model(mesh, muscle);
   m.laws.push_back(bone);
   for (std::size_t e = 0; e < m.tets.size(); e += 3) m.law_of[e] = 1;  // a mixture, sharing nodes
-  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d(1, 0.5, 0.2).normalized());
-  m.activation_groups = {{"muscle", Curve::constant(1)}};
-  m.activation_group_of.assign(mesh.tets.size(), 0);
-  m.gamma.assign(mesh.tets.size(), 0.4);
+  activate(m, Eigen::Vector3d(1, 0.5, 0.2).normalized(), 0.4, Curve::constant(1));
   m.pressures.push_back({"push", mesh.faces_on(1, 1), 0.01, Curve::constant(1)});
   m.tractions.push_back({"pull", mesh.faces_on(0, 1), Eigen::Vector3d(0.01, 0, 0.002), Curve::constant(1)});
   MechanicsProblem pb(std::move(m));
@@ -320,14 +312,8 @@ TEST(MechanicsVerification, FreeContractionStretch) {
   const double expected = 0.5 * (lo + hi);
   const double L = 6;
   const auto mesh = test::box_mesh(2, Eigen::Vector3d(L, L, L));
-  ElementLaw law;
-  law.kind = LawKind::Muscle;
-  law.volumetric = Volumetric::Mixed;
-  FeModel m = block_model(mesh, law);
-  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitX());
-  m.activation_groups = {{"muscle", Curve::ramp(0, 1, 0, 1)}};
-  m.activation_group_of.assign(mesh.tets.size(), 0);
-  m.gamma.assign(mesh.tets.size(), gamma);
+  FeModel m = block_model(mesh, mixed_muscle());
+  activate(m, Eigen::Vector3d::UnitX(), gamma, Curve::ramp(0, 1, 0, 1));
   MechanicsProblem pb(std::move(m));
   MechanicsState s = pb.initial_state();
   const SolveRun run = solve(pb, s, 20);

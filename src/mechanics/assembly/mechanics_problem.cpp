@@ -85,8 +85,10 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
     ref_[e] = p1_tetrahedron(model_.points[static_cast<std::size_t>(q[0])], model_.points[static_cast<std::size_t>(q[1])],
                              model_.points[static_cast<std::size_t>(q[2])], model_.points[static_cast<std::size_t>(q[3])]);
     if (!(ref_[e].volume > 0)) throw Error(fmt::format("mechanics model: element {} is inverted or flat (volume {:.3g} mm^3)", e, ref_[e].volume));
-    if (model_.laws[static_cast<std::size_t>(law)].has_pressure())
+    if (model_.laws[static_cast<std::size_t>(law)].has_pressure()) {
       for (int v : q) has_p[static_cast<std::size_t>(v)] = 1;
+      mixed_volume_ += ref_[e].volume;
+    }
   }
   std::vector<char> fixed(3 * n_nodes, 0);
   for (const auto& s : model_.supports)
@@ -174,6 +176,23 @@ double MechanicsProblem::activation(int e, double t) const {
   return model_.gamma[static_cast<std::size_t>(e)] * model_.activation_groups[static_cast<std::size_t>(g)].alpha(t);
 }
 
+const ElementLaw& MechanicsProblem::law_of(int e) const {
+  return model_.laws[static_cast<std::size_t>(model_.law_of[static_cast<std::size_t>(e)])];
+}
+
+ElementResponse MechanicsProblem::evaluate(int e, const MechanicsState& s, double t, bool tangent) const {
+  const auto& q = model_.tets[static_cast<std::size_t>(e)];
+  ElementState st;
+  for (int a = 0; a < 4; ++a) {
+    st.u[static_cast<std::size_t>(a)] = s.u.segment<3>(3 * q[static_cast<std::size_t>(a)]);
+    const int pi = p_index_of_node_[static_cast<std::size_t>(q[static_cast<std::size_t>(a)])];
+    st.p(a) = pi >= 0 ? s.p(pi) : 0.0;
+  }
+  st.fibre = model_.fibre[static_cast<std::size_t>(e)];
+  st.activation = activation(e, t);
+  return evaluate_element(law_of(e), ref_[static_cast<std::size_t>(e)], st, tangent);
+}
+
 std::array<int, 16> MechanicsProblem::element_unknowns(int e) const {
   std::array<int, 16> dofs;
   const auto& q = model_.tets[static_cast<std::size_t>(e)];
@@ -196,17 +215,8 @@ AssemblyReport MechanicsProblem::assemble(const MechanicsState& s, double t, Eig
     const int begin = colour_start_[c], count = colour_start_[c + 1] - begin;
     parallel_for(count, [&](int i) {
       const int e = coloured_[static_cast<std::size_t>(begin + i)];
-      const auto& q = model_.tets[static_cast<std::size_t>(e)];
-      const ElementLaw& law = model_.laws[static_cast<std::size_t>(model_.law_of[static_cast<std::size_t>(e)])];
-      ElementState st;
-      for (int a = 0; a < 4; ++a) {
-        st.u[static_cast<std::size_t>(a)] = s.u.segment<3>(3 * q[static_cast<std::size_t>(a)]);
-        const int pi = p_index_of_node_[static_cast<std::size_t>(q[static_cast<std::size_t>(a)])];
-        st.p(a) = pi >= 0 ? s.p(pi) : 0.0;
-      }
-      st.fibre = model_.fibre[static_cast<std::size_t>(e)];
-      st.activation = activation(e, t);
-      const ElementResponse r = evaluate_element(law, ref_[static_cast<std::size_t>(e)], st, K != nullptr);
+      const ElementLaw& law = law_of(e);
+      const ElementResponse r = evaluate(e, s, t, K != nullptr);
       if (!std::isfinite(r.energy) || !r.force_u.allFinite()) {
         int expected = -1;
         bad.compare_exchange_strong(expected, e);
@@ -300,16 +310,7 @@ ElementFields MechanicsProblem::element_fields(const MechanicsState& s, double t
   const std::size_t n = model_.tets.size();
   ElementFields out{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<Eigen::Matrix3d>(n)};
   parallel_for(static_cast<int>(n), [&](int e) {
-    const auto& q = model_.tets[static_cast<std::size_t>(e)];
-    ElementState st;
-    for (int a = 0; a < 4; ++a) {
-      st.u[static_cast<std::size_t>(a)] = s.u.segment<3>(3 * q[static_cast<std::size_t>(a)]);
-      const int pi = p_index_of_node_[static_cast<std::size_t>(q[static_cast<std::size_t>(a)])];
-      st.p(a) = pi >= 0 ? s.p(pi) : 0.0;
-    }
-    st.fibre = model_.fibre[static_cast<std::size_t>(e)];
-    st.activation = activation(e, t);
-    const ElementResponse r = evaluate_element(model_.laws[static_cast<std::size_t>(model_.law_of[static_cast<std::size_t>(e)])], ref_[static_cast<std::size_t>(e)], st, false);
+    const ElementResponse r = evaluate(e, s, t, false);
     const auto k = static_cast<std::size_t>(e);
     out.J[k] = r.J;
     out.fibre_stretch[k] = r.fibre_stretch;
@@ -330,15 +331,7 @@ Eigen::Vector3d MechanicsProblem::support_reaction(const MechanicsState& s, doub
     if (!in_set[static_cast<std::size_t>(q[0])] && !in_set[static_cast<std::size_t>(q[1])] && !in_set[static_cast<std::size_t>(q[2])] &&
         !in_set[static_cast<std::size_t>(q[3])])
       continue;
-    ElementState st;
-    for (int a = 0; a < 4; ++a) {
-      st.u[static_cast<std::size_t>(a)] = s.u.segment<3>(3 * q[static_cast<std::size_t>(a)]);
-      const int pi = p_index_of_node_[static_cast<std::size_t>(q[static_cast<std::size_t>(a)])];
-      st.p(a) = pi >= 0 ? s.p(pi) : 0.0;
-    }
-    st.fibre = model_.fibre[e];
-    st.activation = activation(static_cast<int>(e), t);
-    const ElementResponse r = evaluate_element(model_.laws[static_cast<std::size_t>(model_.law_of[e])], ref_[e], st, false);
+    const ElementResponse r = evaluate(static_cast<int>(e), s, t, false);
     for (int a = 0; a < 4; ++a)
       if (in_set[static_cast<std::size_t>(q[static_cast<std::size_t>(a)])]) sum += r.force_u.segment<3>(3 * a);
   }

@@ -50,6 +50,7 @@ class MechanicsProblem {
   bool symmetric() const { return model_.pressures.empty(); }  // follower pressure makes K non-symmetric
   bool has_pressure() const { return !pressure_node_.empty(); }
   const std::vector<int>& pressure_node_ids() const { return pressure_node_; }
+  double mixed_volume() const { return mixed_volume_; }  // reference volume of the mixed (u, p) elements, mm^3
 
   MechanicsState initial_state() const;
 
@@ -69,6 +70,8 @@ class MechanicsProblem {
 
  private:
   double activation(int element, double t) const;
+  const ElementLaw& law_of(int element) const;
+  ElementResponse evaluate(int element, const MechanicsState& s, double t, bool tangent) const;
   std::array<int, 16> element_unknowns(int e) const;
 
   FeModel model_;
@@ -79,6 +82,7 @@ class MechanicsProblem {
   std::vector<int> p_free_;          // per pressure index: unknown index
   std::vector<char> is_displacement_;
   int free_count_ = 0;
+  double mixed_volume_ = 0;
   SparseMatrix pattern_;
   std::vector<int> colour_start_;    // elements of colour c: coloured_[colour_start_[c] .. colour_start_[c + 1])
   std::vector<int> coloured_;

@@ -28,6 +28,7 @@ ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref
     r.active_stress = ms.active_stress;
   }
   const double V = ref.volume;
+  const Eigen::Matrix<double, 6, 12> B = strain_displacement(ref, F);
   Eigen::Matrix3d S = m.stress;
   Mat6 CC = m.tangent;
   r.energy = V * m.energy;
@@ -35,7 +36,8 @@ ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref
     const double k = law.bulk_modulus;
     const PressureResponse pr = pressure_response(C, -k * (r.J - 1));
     S += pr.stress;
-    CC += pr.tangent + k * r.J * r.J * dyad(C.inverse(), C.inverse());
+    const Eigen::Matrix3d Ci = C.inverse();
+    CC += pr.tangent + k * r.J * r.J * dyad(Ci, Ci);
     r.energy += V * 0.5 * k * (r.J - 1) * (r.J - 1);
   } else if (law.volumetric == Volumetric::Mixed) {
     const double pbar = s.p.mean();
@@ -54,12 +56,10 @@ ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref
     r.force_p = Vec4::Constant(V * pr.constraint / 4) + r.k_pp * s.p;
     r.energy += V * pbar * pr.constraint + 0.5 * s.p.dot(r.k_pp * s.p);
     if (tangent) {
-      const Eigen::Matrix<double, 6, 12> B = strain_displacement(ref, F);
       const Vec12 col = V / 4 * B.transpose() * to_voigt(pr.stress_by_p);
       for (int b = 0; b < 4; ++b) r.k_up.col(b) = col;
     }
   }
-  const Eigen::Matrix<double, 6, 12> B = strain_displacement(ref, F);
   add_internal_force(ref, B, S, r.force_u);
   if (tangent) add_stiffness(ref, B, S, CC, r.k_uu);
   r.cauchy = F * S * F.transpose() / r.J;

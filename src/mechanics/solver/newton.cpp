@@ -27,20 +27,7 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
   const int n = pb.unknowns();
   Eigen::VectorXd R(n), R_trial(n);
   SparseMatrix K;
-  // the pressure tolerance's volume: the mixed elements' total over the pressure nodes
-  double mixed_volume = 0;
-  {
-    const auto& m = pb.model();
-    for (std::size_t e = 0; e < m.tets.size(); ++e)
-      if (m.laws[static_cast<std::size_t>(m.law_of[e])].has_pressure()) {
-        const auto& q = m.tets[e];
-        const Eigen::Vector3d a = m.points[static_cast<std::size_t>(q[1])] - m.points[static_cast<std::size_t>(q[0])];
-        const Eigen::Vector3d b = m.points[static_cast<std::size_t>(q[2])] - m.points[static_cast<std::size_t>(q[0])];
-        const Eigen::Vector3d c = m.points[static_cast<std::size_t>(q[3])] - m.points[static_cast<std::size_t>(q[0])];
-        mixed_volume += a.dot(b.cross(c)) / 6;
-      }
-  }
-  const double p_tol = pb.has_pressure() ? cfg.volume_tol * mixed_volume / std::sqrt(static_cast<double>(pb.pressure_nodes())) : 0;
+  const double p_tol = pb.has_pressure() ? cfg.volume_tol * pb.mixed_volume() / std::sqrt(static_cast<double>(pb.pressure_nodes())) : 0;
   const MechanicsState start = s;
   double r0 = 0, e0 = 0;
   for (int it = 1; it <= cfg.max_iterations; ++it) {
