@@ -79,6 +79,17 @@ steps:
       log: intercostal/external_5/solver_log.json
       pictures: intercostal/external_5/pictures
 
+  # The same model and scenario as an FEBio 4.0 deck, to run side by side (docs/solve.md says
+  # where FEBio's laws differ from Pneuma's).
+  febio_external_5:
+    stage: export-febio
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      scenario: config/scenarios/ch2_external_interspace5.yaml
+    outputs:
+      febio: intercostal/external_5/febio/model.feb
+
   solve_internal_5:
     stage: solve
     inputs:
@@ -306,7 +317,7 @@ steps:
       log: intercostal/fragments/internal_f8/solver_log.json
 
 targets:
-  intercostal: [solve_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
+  intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8]
 
 default: [labels, mesh, fibres, phantom]

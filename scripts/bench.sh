@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
-# usage: scripts/bench.sh [NAME...]   names: driver_noop labels mesh solve (default: all)
+# usage: scripts/bench.sh [NAME...]
+#   names: driver_noop labels mesh solve solve_scaling cooks (default: all)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNEUMA_BUILD_DIR:-$root/build}"
@@ -10,7 +11,18 @@ results="$build/bench-results"
 data="$build/bench-data"
 mkdir -p "$results" "$data"
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve)
+[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve solve_scaling cooks)
+# the sample model at a mesh size_scale: tissue labels, mesh, fibres under $data/scale_<s>/
+sample_model() {
+  local s="$1" dir="$data/scale_$1"
+  mkdir -p "$dir"
+  [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+    --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+  [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
+    --set size_scale="$s" --set enforce_gates=false -q
+  [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
+    --landmarks "$dir/landmarks.json" -q
+}
 for n in "${names[@]}"; do
   case "$n" in
     driver_noop)
@@ -79,6 +91,44 @@ json.dump(out, open(sys.argv[2], "w"), indent=1)
 print(f"solve: {log['unknowns']} unknowns, {its} Newton iterations in {len(log['steps'])} steps, {t['total']:.1f} s")
 print(f"  per iteration: assembly {per['assembly']:.2f} s, factorisation {per['factorisation']:.2f} s, solve {per['solve']:.2f} s; assembly share {100 * share:.0f} % (goal <= 25 %)")
 PY
+      # the same tangent factorised by each SuiteSparse route, CHOLMOD alone included
+      "$bin/bench_factorisation" --model "$data/model.vtu" --landmarks "$data/landmarks.json" \
+        --scenario "$root/config/scenarios/ch2_external_interspace5.yaml" --repeats 3 --json "$results/factorisation.json"
+      ;;
+    solve_scaling)
+      # the chapter-2 solve on three mesh sizes: time against unknowns, the exponent by least squares
+      for s in 2 1.4 1; do
+        sample_model "$s"
+        rm -rf "$data/scale_$s/solve"
+        "$bin/bench_run_timed" --name "solve_scale_$s" --repeats 1 --json "$results/solve_scale_$s.json" -- \
+          "$bin/pneuma-solve" --model "$data/scale_$s/model.vtu" --landmarks "$data/scale_$s/landmarks.json" \
+          --scenario "$root/config/scenarios/ch2_external_interspace5.yaml" --results "$data/scale_$s/solve/results" \
+          --probes "$data/scale_$s/solve/probes.csv" --log "$data/scale_$s/solve/solver_log.json" -q
+      done
+      /usr/bin/python3 - "$data" "$results" <<'PY'
+import json, math, sys
+data, results = sys.argv[1], sys.argv[2]
+rows = []
+for s in ("2", "1.4", "1"):
+    log = json.load(open(f"{data}/scale_{s}/solve/solver_log.json"))
+    t = json.load(open(f"{results}/solve_scale_{s}.json"))["median_s"]
+    its = sum(len(st["iterations"]) for st in log["steps"])
+    rows.append({"size_scale": float(s), "unknowns": log["unknowns"], "iterations": its, "wall_s": t,
+                 "factorisation_per_iteration_s": log["time_split_s"]["factorisation"] / its})
+def slope(key):
+    x = [math.log(r["unknowns"]) for r in rows]; y = [math.log(r[key]) for r in rows]
+    mx, my = sum(x) / len(x), sum(y) / len(y)
+    return sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
+out = {"runs": rows, "exponent_wall": slope("wall_s"), "exponent_factorisation_per_iteration": slope("factorisation_per_iteration_s")}
+json.dump(out, open(f"{results}/solve_scaling.json", "w"), indent=1)
+for r in rows:
+    print(f"size_scale {r['size_scale']}: {r['unknowns']} unknowns, {r['iterations']} iterations, {r['wall_s']:.1f} s")
+print(f"time ~ unknowns^{out['exponent_wall']:.2f}; factorisation per iteration ~ unknowns^{out['exponent_factorisation_per_iteration']:.2f}")
+PY
+      ;;
+    cooks)
+      # Cook's membrane 32 x 32, mixed: wall time of the solve; the FEBio deck beside it
+      "$bin/bench_cooks_membrane" --n 32 --repeats 5 --json "$results/cooks_membrane.json" --febio "$results/cooks_membrane_32.feb"
       ;;
     *) echo "unknown benchmark $n" >&2; exit 2 ;;
   esac

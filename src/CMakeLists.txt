@@ -7,7 +7,7 @@ target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAK
 target_link_libraries(pneuma_core PUBLIC fmt::fmt OpenSSL::Crypto Threads::Threads Eigen3::Eigen)
 pneuma_warnings(pneuma_core)
 
-add_library(pneuma_io STATIC io/yaml_reader.cpp io/params.cpp io/stage_cli.cpp)
+add_library(pneuma_io STATIC io/yaml_reader.cpp io/params.cpp io/stage_cli.cpp io/json_file.cpp)
 target_link_libraries(pneuma_io PUBLIC pneuma_core yaml-cpp nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 pneuma_warnings(pneuma_io)
 
@@ -81,7 +81,7 @@ add_library(pneuma_fibres STATIC
   anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp anatomy/fibres/element_field_smoothing.cpp
   anatomy/fibres/intercostal_fibres.cpp anatomy/fibres/diaphragm_fibres.cpp anatomy/fibres/fragments.cpp
   anatomy/fibres/activation_rules.cpp anatomy/fibres/landmarks.cpp anatomy/fibres/build_model.cpp)
-target_link_libraries(pneuma_fibres PUBLIC pneuma_anatomy pneuma_io pneuma_mechanics)
+target_link_libraries(pneuma_fibres PUBLIC pneuma_anatomy pneuma_io pneuma_mechanics pneuma_meshing)
 pneuma_warnings(pneuma_fibres)
 
 # Thorax-specific meshing domains (thin layers merged for CGAL, then restored).
@@ -94,6 +94,6 @@ target_link_libraries(pneuma_vtk_io PUBLIC pneuma_core PRIVATE fmt::fmt ${VTK_LI
 pneuma_warnings(pneuma_vtk_io)
 
 # Simulation set-up: scenarios (YAML) and the mechanics model built from the fibres stage's model.
-add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_builder.cpp)
+add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_builder.cpp simulation/febio_export.cpp)
 target_link_libraries(pneuma_simulation PUBLIC pneuma_mechanics pneuma_io pneuma_anatomy pneuma_fibres PRIVATE fmt::fmt)
 pneuma_warnings(pneuma_simulation)

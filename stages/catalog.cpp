@@ -8,6 +8,7 @@ const std::vector<const StageSpec*>& stage_catalog() {
       &mesh_stage_spec(),
       &fibres_stage_spec(),
       &solve_stage_spec(),
+      &export_febio_stage_spec(),
       &phantom_stage_spec(),
       &selftest_stage_spec(),
   };

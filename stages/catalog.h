@@ -17,5 +17,6 @@ const StageSpec& labels_stage_spec();
 const StageSpec& mesh_stage_spec();
 const StageSpec& fibres_stage_spec();
 const StageSpec& solve_stage_spec();
+const StageSpec& export_febio_stage_spec();
 
 }  // namespace pneuma

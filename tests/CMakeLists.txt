@@ -81,7 +81,7 @@ pneuma_test(test_meshing
   SOURCES unit/meshing/mesher_test.cpp unit/meshing/mesh_repair_test.cpp
   LIBS pneuma_tissue_mesh pneuma_vtk_io)
 pneuma_test(test_verification
-  SOURCES verification/laplace_p1_test.cpp verification/mechanics_verification_test.cpp verification/cooks_membrane_test.cpp
+  SOURCES verification/laplace_p1_test.cpp verification/mechanics_verification_test.cpp verification/cooks_membrane_test.cpp verification/thick_sphere_test.cpp
   LIBS pneuma_mechanics pneuma_meshing
   LABELS verification)
 target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -108,3 +108,7 @@ pneuma_test(test_solve_stage
   LABELS pipeline
   DEPENDS pneuma-solve)
 target_include_directories(test_solve_stage PRIVATE ${PROJECT_SOURCE_DIR}/src)
+pneuma_test(test_simulation
+  SOURCES unit/simulation/febio_export_test.cpp
+  LIBS pneuma_simulation fmt::fmt)
+target_include_directories(test_simulation PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -201,7 +201,7 @@ BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields
   };
   for (const auto& s : sc.supports) {
     if (!s.set.empty()) {
-      fe.supports.push_back({s.set, local_nodes(s.set, "support"), s.components});
+      fe.supports.push_back({s.set, local_nodes(s.set, "support"), s.components, s.displacement, s.curve});
       continue;
     }
     std::vector<int> nodes;
@@ -212,7 +212,7 @@ BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     if (nodes.empty()) throw InputError("support: no kept element is of tissue '" + s.tissue + "'");
-    fe.supports.push_back({s.tissue, nodes, s.components});
+    fe.supports.push_back({s.tissue, nodes, s.components, s.displacement, s.curve});
   }
   for (const auto& l : sc.loads) {
     if (l.kind == LoadSpec::Kind::Force) {

@@ -193,12 +193,22 @@ Scenario read_scenario(const YamlDocument& doc) {
     for (const auto& n : root["supports"]) {
       const std::string what = fmt::format("supports[{}]", i++);
       doc.require_map(n, what);
-      doc.allow_keys(n, {"set", "tissue", "components"}, what);
+      doc.allow_keys(n, {"set", "tissue", "components", "displacement", "curve"}, what);
       SupportSpec sp;
       if (n["set"].IsDefined() == n["tissue"].IsDefined()) doc.fail(n, what + ": give either set (a landmark) or tissue");
       if (n["set"]) sp.set = doc.as_string(n["set"], what + ".set");
       else sp.tissue = doc.as_string(n["tissue"], what + ".tissue");
       if (n["components"]) sp.components = read_components(doc, n["components"], what + ".components");
+      if (const YAML::Node d = n["displacement"]) {
+        if (!d.IsSequence() || d.size() != 3) doc.fail(d, what + ".displacement is [x, y, z] in mm");
+        for (int c = 0; c < 3; ++c) {
+          sp.displacement(c) = doc.as_number(d[static_cast<std::size_t>(c)], what + ".displacement");
+          if (!std::isfinite(sp.displacement(c))) doc.fail(d, what + ".displacement must be finite");
+        }
+        sp.curve = n["curve"] ? read_curve(doc, n["curve"], what + ".curve") : Curve::ramp(0, 1, 0, 1);
+      } else if (n["curve"]) {
+        doc.fail(n["curve"], what + ".curve scales a displacement: give displacement too");
+      }
       s.supports.push_back(sp);
     }
   }
@@ -227,7 +237,7 @@ Scenario read_scenario(const YamlDocument& doc) {
   }
   if (const YAML::Node v = root["solver"]) {
     doc.require_map(v, "solver");
-    doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search"}, "solver");
+    doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search", "reuse_tangent"}, "solver");
     if (v["linear"]) s.linear = [&] {
       try {
         return mechanics::parse_linear_solver(doc.as_string(v["linear"], "solver.linear"), doc.where(v["linear"]) + ": solver.linear");
@@ -240,6 +250,7 @@ Scenario read_scenario(const YamlDocument& doc) {
     if (v["increment_tol"]) s.newton.increment_tol = positive(doc, v["increment_tol"], "solver.increment_tol");
     if (v["energy_tol"]) s.newton.energy_tol = positive(doc, v["energy_tol"], "solver.energy_tol");
     if (v["line_search"]) s.newton.line_search = doc.as_bool(v["line_search"], "solver.line_search");
+    if (v["reuse_tangent"]) s.newton.reuse_tangent = doc.as_bool(v["reuse_tangent"], "solver.reuse_tangent");
   }
   if (const YAML::Node o = root["outputs"]) {
     doc.require_map(o, "outputs");

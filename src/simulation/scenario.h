@@ -27,6 +27,8 @@ struct SupportSpec {
   std::string set;     // a landmark node set or face set, or
   std::string tissue;  // every node of the kept elements of this tissue (label schema name, e.g. vertebra)
   std::array<bool, 3> components{true, true, true};
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // mm, prescribed on the held components
+  mechanics::Curve curve;                                   // scales the displacement
 };
 
 struct MuscleSpec {

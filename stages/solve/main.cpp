@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "catalog.h"
 #include "core/atomic_output.h"
 #include "core/log.h"
+#include "io/json_file.h"
 #include "io/stage_cli.h"
 #include "io/vtk_mesh_io.h"
 #include "io/yaml_reader.h"
@@ -28,15 +30,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError(file.string() + ": not valid JSON: " + e.what());
-  }
-}
 
 // One results .vtu: the mechanics mesh with its fields at a converged state.
 void write_step(const simulation::BuiltModel& built, const MechanicsProblem& pb, const MechanicsState& s, double t, const fs::path& file) {
@@ -93,7 +86,7 @@ void run(StageContext& ctx) {
   const simulation::Scenario sc = simulation::read_scenario(doc);
   io::CellFields fields;
   const meshing::TetMesh mesh = io::read_mesh_vtu(ctx.input("model"), &fields);
-  const nlohmann::json landmarks = read_json(ctx.input("landmarks"));
+  const nlohmann::json landmarks = io::read_json_file(ctx.input("landmarks"));
   simulation::BuiltModel built = simulation::build_model(mesh, fields, landmarks, sc, ctx.input("landmarks").string());
   for (const auto& n : built.notes) log::info("{}", n);
   const std::vector<simulation::Probe>& probes = built.probes;
@@ -119,15 +112,15 @@ void run(StageContext& ctx) {
   nlohmann::json steps = nlohmann::json::array();
   StepCallbacks cb;
   cb.iteration = [&](double t, double dt, const NewtonIteration& it) {
-    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}", t, dt, it.iteration, it.residual_u,
-              it.residual_p, it.increment, it.step);
+    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}{}", t, dt, it.iteration, it.residual_u,
+              it.residual_p, it.increment, it.step, it.fresh_tangent ? "" : " (kept tangent)");
   };
   cb.cutback = [&](double t, double dt, const std::string& why) { log::warn("step to t {:.4g} s (dt {:.3g}) failed, cutting back: {}", t, dt, why); };
   cb.converged = [&](const StepRecord& r, const MechanicsState& s, bool output) {
     log::info("step {} converged at t {:.4g} s in {} iterations{}", r.step, r.time, r.iterations, r.cutbacks ? fmt::format(" after {} cut-backs", r.cutbacks) : "");
     probe_row(r.time, r.step, s);
     nlohmann::json its = nlohmann::json::array();
-    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}});
+    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}});
     steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
     if (output) {
       const std::string name = fmt::format("step_{:04d}.vtu", r.step);
@@ -148,6 +141,7 @@ void run(StageContext& ctx) {
                         {"linear_solver", solver->name()},
                         {"time_split_s", {{"assembly", run.newton_times.assembly_s}, {"analyse", lt.analyse_s}, {"factorisation", lt.factorise_s}, {"solve", lt.solve_s}, {"total", total}}},
                         {"factorisations", lt.factorisations},
+                        {"newton_iterations", std::accumulate(steps.begin(), steps.end(), 0, [](int n, const nlohmann::json& st) { return n + static_cast<int>(st["iterations"].size()); })},
                         {"steps", steps}};
   std::string failure = run.failure;
   if (run.bad_element >= 0) {

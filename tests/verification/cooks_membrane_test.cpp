@@ -11,7 +11,8 @@
 
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/solver/time_stepper.h"
-#include "structured_mesh.h"
+#include "cooks_membrane_model.h"
+#include "solve_helpers.h"
 
 using namespace pneuma;
 using namespace pneuma::mechanics;
@@ -20,41 +21,12 @@ namespace {
 
 // vertical displacement of the top right corner (48, 60)
 double cooks_tip_displacement(int n, Volumetric volumetric, double beta = ElementLaw{}.stabilisation) {
-  // one layer through the thickness, as thick as an element is wide: plane strain does not
-  // depend on the thickness, and flat tetrahedra would (traction per area, force scales with it)
-  const double thickness = 44.0 / n;
-  const auto mesh = test::structured_mesh(n, n, 1, [&](const Eigen::Vector3d& u) {
-    const double x = 48 * u.x();
-    const double y_low = 44 * u.x(), y_high = 44 + 16 * u.x();
-    return Eigen::Vector3d(x, y_low + (y_high - y_low) * u.y(), thickness * u.z());
-  });
-  ElementLaw law;
-  law.kind = LawKind::Muscle;
-  law.volumetric = volumetric;
-  law.stabilisation = beta;
-  if (volumetric == Volumetric::Penalty) law.bulk_modulus = 1000 * initial_shear_modulus(law.muscle);
-  FeModel m;
-  m.points = mesh.points;
-  m.tets = mesh.tets;
-  m.laws = {law};
-  m.law_of.assign(mesh.tets.size(), 0);
-  m.fibre.assign(mesh.tets.size(), Eigen::Vector3d::UnitZ());  // out of plane: the fibre never stretches
-  std::vector<int> all(mesh.points.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  m.supports.push_back({"plane_strain", all, {false, false, true}});
-  m.supports.push_back({"clamped", mesh.nodes_on(0, 0), {true, true, true}});
-  m.tractions.push_back({"shear", mesh.faces_on(0, 1), Eigen::Vector3d(0, 0.002, 0), Curve::ramp(0, 1, 0, 1)});
-  MechanicsProblem pb(std::move(m));
+  auto c = test::cooks_membrane(n, volumetric, beta);
+  MechanicsProblem pb(std::move(c.model));
   MechanicsState s = pb.initial_state();
-  auto solver = make_linear_solver(LinearSolverKind::Automatic, !pb.has_pressure());
-  TimeSettings time;
-  time.initial_step = 0.25;
-  time.max_step = 0.25;
-  NewtonSettings newton;
-  newton.residual_tol = 1e-9;
-  const SolveRun run = run_time_steps(pb, s, *solver, time, newton, {});
+  const SolveRun run = test::solve_in_steps(pb, s, 4, 1e-9);
   EXPECT_TRUE(run.completed) << run.failure;
-  return s.u(3 * mesh.node(n, n, 0) + 1);
+  return s.u(3 * c.tip_node + 1);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/materials/force_length.h"
 #include "mechanics/solver/time_stepper.h"
+#include "solve_helpers.h"
 #include "structured_mesh.h"
 
 using namespace pneuma;
@@ -27,13 +28,7 @@ FeModel block_model(const test::StructuredMesh& mesh, const ElementLaw& law) {
   m.laws = {law};
   m.law_names = {"block"};
   m.law_of.assign(mesh.tets.size(), 0);
-  for (int axis = 0; axis < 3; ++axis) {
-    FixedSupport s;
-    s.name = "symmetry_" + std::to_string(axis);
-    s.nodes = mesh.nodes_on(axis, 0);
-    s.components = {axis == 0, axis == 1, axis == 2};
-    m.supports.push_back(s);
-  }
+  test::add_symmetry_supports(m);
   return m;
 }
 
@@ -64,16 +59,7 @@ void activate(FeModel& m, const Eigen::Vector3d& fibre, double gamma, const Curv
   m.gamma.assign(m.tets.size(), gamma);
 }
 
-SolveRun solve(const MechanicsProblem& pb, MechanicsState& s, double steps) {
-  auto solver = make_linear_solver(LinearSolverKind::Automatic, pb.symmetric() && !pb.has_pressure());
-  TimeSettings time;
-  time.end_time = 1;
-  time.initial_step = 1 / steps;
-  time.max_step = 1 / steps;
-  NewtonSettings newton;
-  newton.residual_tol = 1e-10;
-  return run_time_steps(pb, s, *solver, time, newton, {});
-}
+SolveRun solve(const MechanicsProblem& pb, MechanicsState& s, int steps) { return test::solve_in_steps(pb, s, steps, 1e-10); }
 
 double max_abs_u(const MechanicsState& s) { return s.u.cwiseAbs().maxCoeff(); }
 
@@ -200,6 +186,7 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
   NewtonSettings cfg;
   cfg.residual_tol = 1e-13;
   cfg.line_search = false;
+  cfg.reuse_tangent = false;  // full Newton: the order is the consistent tangent's
   NewtonTimes times;
   const NewtonResult r = newton_solve(pb, s, 1, *solver, cfg, times);
   ASSERT_TRUE(r.converged) << r.failure;
@@ -250,6 +237,40 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidual) {
     const Eigen::VectorXd fd = (Rp - Rm) / (2 * h), Kv = K * v;
     EXPECT_LT((fd - Kv).cwiseAbs().maxCoeff(), 1e-6 * Kv.cwiseAbs().maxCoeff()) << "direction " << trial;
   }
+}
+
+// Displacement control: the x = L face of an incompressible neo-Hookean block moved to a
+// stretch of 1.5 by a prescribed displacement; the support's reaction is the closed-form
+// force sigma * deformed area = mu (l^2 - 1/l) L^2 / l, and every node follows the homogeneous
+// stretch.
+TEST(MechanicsVerification, PrescribedDisplacementStretchAndReaction) {
+  const double L = 10, mu = 0.5, l = 1.5;
+  const auto mesh = test::box_mesh(3, Eigen::Vector3d(L, L, L));
+  ElementLaw law;
+  law.neo_hookean = {mu, 0};
+  law.volumetric = Volumetric::Mixed;
+  FeModel m = block_model(mesh, law);
+  FixedSupport pull{"pull", mesh.nodes_on(0, 1), {true, false, false}};
+  pull.displacement = Eigen::Vector3d((l - 1) * L, 0, 0);
+  pull.scale = Curve::ramp(0, 1, 0, 1);
+  m.supports.push_back(pull);
+  MechanicsProblem pb(std::move(m));
+  MechanicsState s = pb.initial_state();
+  const SolveRun run = solve(pb, s, 4);
+  ASSERT_TRUE(run.completed) << run.failure;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const Eigen::Vector3d X = mesh.points[v];
+    const Eigen::Vector3d expected((l - 1) * X.x(), (1 / std::sqrt(l) - 1) * X.y(), (1 / std::sqrt(l) - 1) * X.z());
+    ASSERT_LT((s.u.segment<3>(3 * static_cast<Eigen::Index>(v)) - expected).norm(), 1e-8 * L) << "node " << v;
+  }
+  const Eigen::Vector3d reaction = pb.support_reaction(s, 1, "pull");
+  const double force = mu * (l * l - 1 / l) * L * L / l;
+  EXPECT_NEAR(std::abs(reaction.x()), force, 1e-8 * force);
+  EXPECT_NEAR(reaction.y(), 0, 1e-8 * force);
+  // halfway in time, half the displacement
+  MechanicsState half = pb.initial_state();
+  pb.impose_supports(half, 0.5);
+  EXPECT_DOUBLE_EQ(half.u(3 * mesh.node(3, 0, 0)), 0.5 * (l - 1) * L);
 }
 
 // Patch test: a distorted mesh (interior nodes moved at random, boundary faces flat) under a

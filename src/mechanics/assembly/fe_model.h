@@ -17,11 +17,15 @@ struct ActivationGroup {
   Curve alpha;  // alpha(t), eq. 2.8
 };
 
-// Nodes held fixed in the components marked true.
+// Nodes held in the components marked true: fixed (displacement zero), or moved by a
+// prescribed displacement (mm) scaled by a curve.
 struct FixedSupport {
   std::string name;
   std::vector<int> nodes;
   std::array<bool, 3> components{true, true, true};
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
+  Curve scale;
+  bool prescribed() const { return !displacement.isZero(0); }
 };
 
 // A total force (N) shared equally by the nodes of a set, scaled by a curve.

@@ -166,6 +166,16 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
   for (std::size_t e = 0; e < n_el; ++e) coloured_[static_cast<std::size_t>(fill[static_cast<std::size_t>(colour[e])]++)] = static_cast<int>(e);
 }
 
+void MechanicsProblem::impose_supports(MechanicsState& s, double t) const {
+  for (const auto& sup : model_.supports) {
+    if (!sup.prescribed()) continue;
+    const Eigen::Vector3d d = sup.scale(t) * sup.displacement;
+    for (int v : sup.nodes)
+      for (int c = 0; c < 3; ++c)
+        if (sup.components[static_cast<std::size_t>(c)]) s.u(3 * v + c) = d(c);
+  }
+}
+
 MechanicsState MechanicsProblem::initial_state() const {
   return {Eigen::VectorXd::Zero(static_cast<Eigen::Index>(3 * model_.points.size())), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pressure_node_.size()))};
 }

@@ -57,6 +57,9 @@ class MechanicsProblem {
   // Residual (free unknowns) at time t; with K != nullptr also the tangent on the fixed pattern.
   AssemblyReport assemble(const MechanicsState& s, double t, Eigen::VectorXd& residual, SparseMatrix* K) const;
 
+  // writes the supports' prescribed displacements at time t into s (fixed components only)
+  void impose_supports(MechanicsState& s, double t) const;
+
   // s += step * dx over the free unknowns
   void apply(MechanicsState& s, const Eigen::VectorXd& dx, double step) const;
 

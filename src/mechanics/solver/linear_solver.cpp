@@ -1,6 +1,7 @@
 #include "mechanics/solver/linear_solver.h"
 
 #include <chrono>
+#include <type_traits>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
@@ -19,7 +20,17 @@ using Sparse = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 template <class Factor>
 class SuiteSparseSolver : public LinearSolver {
  public:
-  explicit SuiteSparseSolver(std::string name) : name_(std::move(name)) {}
+  explicit SuiteSparseSolver(std::string name) : name_(std::move(name)) {
+    if constexpr (std::is_same_v<Factor, Eigen::UmfPackLU<Sparse>>) {
+      // The tangents are symmetric in pattern (and in value but for follower loads): the
+      // symmetric strategy with a METIS nested-dissection ordering fills less than the default
+      // (bench/factorisation.cpp: 3.19 s against 4.12 s on the chapter-2 model). No iterative
+      // refinement: Newton's next iteration corrects a rounding-level error anyway.
+      factor_.umfpackControl()(UMFPACK_ORDERING) = UMFPACK_ORDERING_METIS;
+      factor_.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
+      factor_.umfpackControl()(UMFPACK_IRSTEP) = 0;
+    }
+  }
   bool factorise(const Sparse& K) override {
     if (!analysed_ || K.nonZeros() != nnz_ || K.rows() != rows_) {
       const auto t0 = Clock::now();

@@ -29,15 +29,23 @@ struct NewtonSettings {
   int line_search_max = 5;
   double line_search_ratio = 0.8;
   double min_step = 0.1;
+  // modified Newton: keep the factorised tangent while each iteration cuts |R_u| below
+  // reuse_ratio times the last (see newton.cpp). Off by default: on the chapter-2 solve it
+  // took 19 factorisations and 125 s instead of 17 and 104 s (the muscle's tangent changes
+  // too much within a step for a kept one to converge fast)
+  bool reuse_tangent = false;
+  double reuse_ratio = 0.25;
 };
 
 struct NewtonIteration {
   int iteration = 0;
   double residual_u = 0, residual_p = 0, increment = 0, energy = 0, step = 1;
+  bool fresh_tangent = true;  // false: the factorised tangent of an earlier iteration
 };
 
 struct NewtonTimes {
   double assembly_s = 0;
+  int factorisations = 0;
 };
 
 struct NewtonResult {

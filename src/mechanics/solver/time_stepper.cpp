@@ -19,14 +19,32 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
   std::size_t next_stop = 0;
   int step = 0, cutbacks = 0;
   const double eps = 1e-12 * std::max(1.0, cfg.end_time);
+  // the last two converged states, for the predictor
+  MechanicsState previous;
+  double previous_h = 0;
+  bool plain_retry = false;
   while (next_stop < stops.size()) {
     const double target = stops[next_stop];
     const double h = std::min(dt, target - t);
     const bool hits_stop = h >= target - t - eps;
     MechanicsState trial = state;
+    // Predictor: the path extrapolated linearly from the last step (quasi-static ramps are
+    // smooth), so Newton starts near the answer; if that start fails, the same step is tried
+    // again from the converged state before any cut-back.
+    const bool extrapolated = cfg.extrapolate && previous_h > 0 && !plain_retry;
+    if (extrapolated) {
+      const double k = h / previous_h;
+      trial.u += k * (state.u - previous.u);
+      trial.p += k * (state.p - previous.p);
+    }
     const NewtonResult nr = newton_solve(pb, trial, t + h, solver, newton, run.newton_times, [&](const NewtonIteration& it) {
       if (cb.iteration) cb.iteration(t + h, h, it);
     });
+    if (!nr.converged && extrapolated) {
+      plain_retry = true;
+      continue;
+    }
+    plain_retry = false;
     if (!nr.converged) {
       ++cutbacks;
       if (cb.cutback) cb.cutback(t + h, h, nr.failure);
@@ -40,6 +58,8 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
       dt = h / 2;
       continue;
     }
+    previous = std::move(state);
+    previous_h = h;
     state = std::move(trial);
     t = hits_stop ? target : t + h;
     StepRecord rec{++step, t, h, static_cast<int>(nr.iterations.size()), cutbacks, nr.iterations};

@@ -1,0 +1,140 @@
+// The tangent of a solve-stage model factorised by each SuiteSparse route: what the solve stage
+// uses (UMFPACK through the LinearSolver interface), UMFPACK with METIS and its symmetric
+// strategy, CHOLMOD alone on the same matrix (simplicial LDL', the matrix being symmetric
+// indefinite), and CHOLMOD's supernodal Cholesky of the displacement block alone (SPD; not the
+// same system: the passive block, the lower bound of what a Cholesky-based route could cost).
+//
+// usage: bench_factorisation --model model.vtu --landmarks landmarks.json --scenario S.yaml
+//        [--repeats 3] [--json out.json]
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "io/vtk_mesh_io.h"
+#include "io/yaml_reader.h"
+#include "mechanics/assembly/mechanics_problem.h"
+#include "mechanics/solver/linear_solver.h"
+#include "simulation/model_builder.h"
+#include "simulation/scenario.h"
+
+using namespace pneuma;
+using namespace pneuma::mechanics;
+using Sparse = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+template <class F>
+std::vector<double> timed(int repeats, F&& f) {
+  std::vector<double> out;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    if (!f()) throw std::runtime_error("factorisation failed");
+    out.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model, landmarks, scenario, json_out;
+  int repeats = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--model") model = v;
+    else if (k == "--landmarks") landmarks = v;
+    else if (k == "--scenario") scenario = v;
+    else if (k == "--repeats") repeats = std::stoi(v);
+    else if (k == "--json") json_out = v;
+    else {
+      std::cerr << "unknown option " << k << "\n";
+      return 2;
+    }
+  }
+  if (model.empty() || landmarks.empty() || scenario.empty()) {
+    std::cerr << "usage: bench_factorisation --model M --landmarks L --scenario S [--repeats N] [--json F]\n";
+    return 2;
+  }
+  try {
+    const auto sc = simulation::read_scenario(YamlDocument::load_file(scenario));
+    io::CellFields fields;
+    const auto mesh = io::read_mesh_vtu(model, &fields);
+    std::ifstream lin(landmarks);
+    const auto lm = nlohmann::json::parse(lin);
+    auto built = simulation::build_model(mesh, fields, lm, sc, landmarks);
+    MechanicsProblem pb(std::move(built.fe));
+    MechanicsState s = pb.initial_state();
+    Eigen::VectorXd R(pb.unknowns());
+    Sparse K;
+    pb.assemble(s, sc.time.end_time, R, &K);  // at rest, fully activated: the pattern and scale of every iteration
+    std::cerr << fmt::format("{} unknowns ({} pressure), {} nonzeros\n", pb.unknowns(), pb.pressure_nodes(), K.nonZeros());
+    nlohmann::json out = {{"unknowns", pb.unknowns()}, {"pressure_unknowns", pb.pressure_nodes()}, {"nonzeros", K.nonZeros()}, {"repeats", repeats}};
+
+    // 1. what the solve stage does
+    auto stage = make_linear_solver(sc.linear, pb.symmetric() && !pb.has_pressure());
+    stage->factorise(K);  // symbolic analysis once, as in a solve
+    const auto t_stage = timed(repeats, [&] { return stage->factorise(K); });
+    out["stage_" + stage->name() + "_s"] = median(t_stage);
+
+    // 2. UMFPACK, METIS ordering, symmetric strategy
+    Eigen::UmfPackLU<Sparse> umf;
+    umf.umfpackControl()(UMFPACK_ORDERING) = UMFPACK_ORDERING_METIS;
+    umf.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
+    umf.analyzePattern(K);
+    const auto t_umf = timed(repeats, [&] { umf.factorize(K); return umf.info() == Eigen::Success; });
+    out["umfpack_metis_symmetric_s"] = median(t_umf);
+
+    // 3. CHOLMOD alone on the same (symmetric) matrix: LDL'
+    if (pb.symmetric()) {
+      Eigen::CholmodSimplicialLDLT<Sparse, Eigen::Lower> ldlt;
+      ldlt.analyzePattern(K);
+      const auto t_ldlt = timed(repeats, [&] { ldlt.factorize(K); return ldlt.info() == Eigen::Success; });
+      out["cholmod_simplicial_ldlt_s"] = median(t_ldlt);
+    }
+
+    // 4. CHOLMOD supernodal Cholesky of the displacement block, passive (t = 0: no
+    // activation; with it the block is indefinite, the isochoric active stress being held by
+    // the pressure)
+    Sparse K0;
+    pb.assemble(s, 0, R, &K0);
+    std::vector<int> u_index(static_cast<std::size_t>(pb.unknowns()), -1);
+    int n_u = 0;
+    for (int i = 0; i < pb.unknowns(); ++i)
+      if (pb.is_displacement()[static_cast<std::size_t>(i)]) u_index[static_cast<std::size_t>(i)] = n_u++;
+    std::vector<Eigen::Triplet<double, int>> trip;
+    for (int c = 0; c < K0.outerSize(); ++c)
+      for (Sparse::InnerIterator it(K0, c); it; ++it)
+        if (u_index[static_cast<std::size_t>(it.row())] >= 0 && u_index[static_cast<std::size_t>(c)] >= 0)
+          trip.emplace_back(u_index[static_cast<std::size_t>(it.row())], u_index[static_cast<std::size_t>(c)], it.value());
+    Sparse Kuu(n_u, n_u);
+    Kuu.setFromTriplets(trip.begin(), trip.end());
+    Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> llt;
+    llt.analyzePattern(Kuu);
+    const auto t_llt = timed(repeats, [&] { llt.factorize(Kuu); return llt.info() == Eigen::Success; });
+    out["cholmod_supernodal_llt_displacement_block_s"] = median(t_llt);
+    out["displacement_unknowns"] = n_u;
+
+    const double base = out["stage_" + stage->name() + "_s"].get<double>();
+    for (auto& [k, v] : out.items())
+      if (k.size() > 2 && k.substr(k.size() - 2) == "_s") std::cout << fmt::format("{:48s} median {:7.3f} s  ratio to the stage {:5.2f}\n", k, v.get<double>(), v.get<double>() / base);
+    if (!json_out.empty()) std::ofstream(json_out) << out.dump(1) << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "bench_factorisation: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
