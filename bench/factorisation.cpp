@@ -1,6 +1,6 @@
 // The tangent of a solve-stage model factorised by each SuiteSparse route: what the solve stage
-// uses (UMFPACK through the LinearSolver interface), UMFPACK with METIS and its symmetric
-// strategy, CHOLMOD alone on the same matrix (simplicial LDL', the matrix being symmetric
+// uses (UMFPACK through the LinearSolver interface: METIS, symmetric strategy), UMFPACK with
+// its defaults, CHOLMOD alone on the same matrix (simplicial LDL', the matrix being symmetric
 // indefinite), and CHOLMOD's supernodal Cholesky of the displacement block alone (SPD; not the
 // same system: the passive block, the lower bound of what a Cholesky-based route could cost).
 //
@@ -90,13 +90,11 @@ int main(int argc, char** argv) {
     const auto t_stage = timed(repeats, [&] { return stage->factorise(K); });
     out["stage_" + stage->name() + "_s"] = median(t_stage);
 
-    // 2. UMFPACK, METIS ordering, symmetric strategy
+    // 2. UMFPACK with its default ordering and strategy (the stage uses METIS, symmetric)
     Eigen::UmfPackLU<Sparse> umf;
-    umf.umfpackControl()(UMFPACK_ORDERING) = UMFPACK_ORDERING_METIS;
-    umf.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
     umf.analyzePattern(K);
     const auto t_umf = timed(repeats, [&] { umf.factorize(K); return umf.info() == Eigen::Success; });
-    out["umfpack_metis_symmetric_s"] = median(t_umf);
+    out["umfpack_defaults_s"] = median(t_umf);
 
     // 3. CHOLMOD alone on the same (symmetric) matrix: LDL'
     if (pb.symmetric()) {
