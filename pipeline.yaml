@@ -316,8 +316,34 @@ steps:
       probes: intercostal/fragments/internal_f8/probes.csv
       log: intercostal/fragments/internal_f8/solver_log.json
 
+  # Fig. 2-13 to 2-18: the sixteen fragment solves' sternum and lateral rib displacements,
+  # normalised by the largest sternum displacement of each layer, as a table and plots.
+  sweep_fragments:
+    stage: sweep
+    inputs:
+      probes:
+        - "${solve_external_f1.probes}"
+        - "${solve_external_f2.probes}"
+        - "${solve_external_f3.probes}"
+        - "${solve_external_f4.probes}"
+        - "${solve_external_f5.probes}"
+        - "${solve_external_f6.probes}"
+        - "${solve_external_f7.probes}"
+        - "${solve_external_f8.probes}"
+        - "${solve_internal_f1.probes}"
+        - "${solve_internal_f2.probes}"
+        - "${solve_internal_f3.probes}"
+        - "${solve_internal_f4.probes}"
+        - "${solve_internal_f5.probes}"
+        - "${solve_internal_f6.probes}"
+        - "${solve_internal_f7.probes}"
+        - "${solve_internal_f8.probes}"
+    outputs:
+      table: intercostal/fragments/sweep.csv
+      plots: intercostal/fragments/plots
+
 targets:
   intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
-  fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8]
+  fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 
 default: [labels, mesh, fibres, phantom]

@@ -19,7 +19,8 @@ find_package(ITK REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONIFTI ITKIONR
 # adapter registers its IO factories itself (src/imaging/itk_raw_io.cpp).
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersGeometry FiltersGeneral
-  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage)
+  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 
 # Debian's SuiteSparse 5.12 ships no CMake config: find the header and the libraries by hand.
 find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)

@@ -18,7 +18,7 @@ sample_model() {
   mkdir -p "$dir"
   [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
     --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
-  [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
+  [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" --surfaces "$dir/surfaces.vtp" \
     --set size_scale="$s" --set enforce_gates=false -q
   [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
     --landmarks "$dir/landmarks.json" -q
@@ -97,7 +97,7 @@ PY
       ;;
     solve_scaling)
       # the chapter-2 solve on three mesh sizes: time against unknowns, the exponent by least squares
-      for s in 2 1.4 1; do
+      for s in 1.3 1.15 1; do
         sample_model "$s"
         rm -rf "$data/scale_$s/solve"
         "$bin/bench_run_timed" --name "solve_scale_$s" --repeats 1 --json "$results/solve_scale_$s.json" -- \
@@ -109,7 +109,7 @@ PY
 import json, math, sys
 data, results = sys.argv[1], sys.argv[2]
 rows = []
-for s in ("2", "1.4", "1"):
+for s in ("1.3", "1.15", "1"):
     log = json.load(open(f"{data}/scale_{s}/solve/solver_log.json"))
     t = json.load(open(f"{results}/solve_scale_{s}.json"))["median_s"]
     its = sum(len(st["iterations"]) for st in log["steps"])

@@ -33,7 +33,7 @@ target_link_libraries(pneuma_render PUBLIC pneuma_core PRIVATE pneuma_imaging)
 pneuma_warnings(pneuma_render)
 
 # ... and the VTK adapter for 3D pictures (VTK types stay in src/render/*_render.cpp).
-add_library(pneuma_render_vtk STATIC render/surface_render.cpp render/mesh_render.cpp render/vtk_snapshot.cpp
+add_library(pneuma_render_vtk STATIC render/surface_render.cpp render/mesh_render.cpp render/vtk_snapshot.cpp render/line_chart.cpp
             render/offscreen_display.cpp)
 target_link_libraries(pneuma_render_vtk PUBLIC pneuma_render PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS pneuma_render_vtk MODULES ${VTK_LIBRARIES})
@@ -94,6 +94,6 @@ target_link_libraries(pneuma_vtk_io PUBLIC pneuma_core PRIVATE fmt::fmt ${VTK_LI
 pneuma_warnings(pneuma_vtk_io)
 
 # Simulation set-up: scenarios (YAML) and the mechanics model built from the fibres stage's model.
-add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_builder.cpp simulation/febio_export.cpp)
+add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_builder.cpp simulation/febio_export.cpp simulation/fragment_sweep.cpp)
 target_link_libraries(pneuma_simulation PUBLIC pneuma_mechanics pneuma_io pneuma_anatomy pneuma_fibres PRIVATE fmt::fmt)
 pneuma_warnings(pneuma_simulation)

@@ -9,6 +9,7 @@ const std::vector<const StageSpec*>& stage_catalog() {
       &fibres_stage_spec(),
       &solve_stage_spec(),
       &export_febio_stage_spec(),
+      &sweep_stage_spec(),
       &phantom_stage_spec(),
       &selftest_stage_spec(),
   };

@@ -18,5 +18,6 @@ const StageSpec& mesh_stage_spec();
 const StageSpec& fibres_stage_spec();
 const StageSpec& solve_stage_spec();
 const StageSpec& export_febio_stage_spec();
+const StageSpec& sweep_stage_spec();
 
 }  // namespace pneuma

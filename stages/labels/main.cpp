@@ -36,6 +36,7 @@ CompletionParams to_params(const nlohmann::json& j) {
   p.external_thickness = j["external_thickness"];
   p.internal_thickness = j["internal_thickness"];
   p.intercostal_reach = j["intercostal_reach"];
+  p.intercostal_gap_max = j["intercostal_gap_max"];
   p.external_dorsal_limit = j["external_dorsal_limit"];
   p.internal_dorsal_limit = j["internal_dorsal_limit"];
   p.build_missing_cartilage = j["build_missing_cartilage"];

@@ -7,7 +7,7 @@ const StageSpec& labels_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "labels",
-      .version = "1",
+      .version = "2",
       .summary = "import a thorax segmentation into Pneuma's label schema and build what CT cannot see "
                  "(intercostal layers, diaphragm, central tendon, pleural layer, abdomen)",
       .inputs =
@@ -42,6 +42,7 @@ const StageSpec& labels_stage_spec() {
               {.name = "external_thickness", .type = T::Number, .default_json = "3.0", .help = "external intercostal layer (mm)", .min = 0.5, .max = 10},
               {.name = "internal_thickness", .type = T::Number, .default_json = "2.5", .help = "internal intercostal layer (mm)", .min = 0.5, .max = 10},
               {.name = "intercostal_reach", .type = T::Number, .default_json = "25", .help = "farthest a sheet voxel lies from its ribs (mm)", .min = 5, .max = 60},
+              {.name = "intercostal_gap_max", .type = T::Number, .default_json = "30", .help = "widest gap between the two ribs a sheet spans, the distances to both added (mm; not between cartilages): no sheet lids over the lung apex where rib arcs face each other across it", .min = 5, .max = 120},
               {.name = "external_dorsal_limit", .type = T::Number, .default_json = "10", .help = "external layers start this far from the vertebrae (mm)", .min = 0, .max = 100},
               {.name = "internal_dorsal_limit", .type = T::Number, .default_json = "45", .help = "internal layers start this far from the vertebrae (mm)", .min = 0, .max = 150},
               {.name = "build_missing_cartilage", .type = T::Bool, .default_json = "true", .help = "build costal cartilage where a rib has none"},

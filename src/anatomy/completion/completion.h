@@ -25,6 +25,7 @@ struct CompletionParams {
   double external_thickness = 3.0;      // mm [E 2-4]
   double internal_thickness = 2.5;      // mm [E 1.5-3]
   double intercostal_reach = 25;        // mm: farthest a sheet voxel lies from its ribs
+  double intercostal_gap_max = 30;      // mm: widest rib-to-rib gap (distance to one rib plus to the other) a sheet spans
   double external_dorsal_limit = 10;    // mm from the vertebrae: external layers start at the tubercles
   double internal_dorsal_limit = 45;    // mm from the vertebrae: internal layers start at the rib angles
   bool build_missing_cartilage = true;

@@ -151,11 +151,20 @@ nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& bo
         return out;
       };
       std::vector<char> sheet(sub.voxel_count(), 0);
+      std::size_t n_too_wide = 0;
       std::vector<float> mid(sub.voxel_count(), 0.f);
       each_voxel([&](int i, int j, int kk, std::size_t v, std::size_t gv) {
         if (!body[gv] || !free_voxel(labels.data[gv])) return;
         const float da = std::min(bone_a.data[v], cart_a.data[v]), db = std::min(bone_b.data[v], cart_b.data[v]);
         if (std::max(da, db) > p.intercostal_reach || other.data[v] <= std::max(da, db)) return;
+        // across a wide gap the two ribs' nearest points are different arcs of the cage (rib 1's
+        // front and back over the lung apex), not the two edges of one interspace; between the
+        // cartilages (the first interspace at the sternum is wide) the gap is what it is
+        const bool on_cartilages = cart_a.data[v] < bone_a.data[v] && cart_b.data[v] < bone_b.data[v];
+        if (!on_cartilages && da + db > p.intercostal_gap_max) {
+          ++n_too_wide;
+          return;
+        }
         if (std::abs(depth[v] - layer_mid[v]) > 0.5 * H) return;
         const Eigen::Vector3d ga = grad(bone_a, cart_a, i, j, kk), gb = grad(bone_b, cart_b, i, j, kk);
         if (ga.norm() < 1e-6 || gb.norm() < 1e-6 || ga.dot(gb) / (ga.norm() * gb.norm()) > -0.3) return;
@@ -182,7 +191,7 @@ nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& bo
         else ++n_para;
       });
       report[fmt::format("{}_{}", side > 0 ? "left" : "right", k)] = {
-          {"external_voxels", n_ext}, {"internal_voxels", n_int}, {"parasternal_voxels", n_para}, {"membrane_voxels", n_membrane}};
+          {"external_voxels", n_ext}, {"internal_voxels", n_int}, {"parasternal_voxels", n_para}, {"membrane_voxels", n_membrane}, {"too_wide_voxels", n_too_wide}};
     }
   return report;
 }
