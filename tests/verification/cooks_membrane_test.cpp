@@ -62,3 +62,80 @@ TEST(CooksMembrane, StabilisationSweep) {
   EXPECT_LT(std::abs(cooks_tip_displacement(8, Volumetric::Mixed) - reference),
             std::abs(cooks_tip_displacement(8, Volumetric::Mixed, 0.1 * ElementLaw{}.stabilisation) - reference));
 }
+
+// Linear-elastic bending against a closed form: a slender cantilever (48 x 4 x 1 mm, E = 1,
+// nu = 1/3), clamped at one end, a shear force at the other; the tip deflection tends to
+// Timoshenko's P L^3 / (3 E I) + P L / (kappa G A), kappa = 5/6. The compressible neo-Hookean
+// law under a millionth of the load is linear elastic with the same E and nu. P1 tetrahedra are
+// stiff in bending and converge from below at second order; the Richardson extrapolation of the
+// two finer meshes is checked (the clamp also holds u_z, so slightly stiffer than the beam).
+TEST(LinearElasticBending, SlenderCantileverTendsToTimoshenko) {
+  const double L = 48, H = 4, t = 1, E = 1, nu = 1.0 / 3, load_scale = 1e-6;
+  const double I = t * H * H * H / 12, G = E / (2 * (1 + nu));
+  const double timoshenko = L * L * L / (3 * E * I) + L / (5.0 / 6 * G * H * t);
+  std::map<int, double> tip;
+  for (int n : {12, 24, 48}) {
+    const int nx = 4 * n, ny = n / 4;
+    const auto mesh = test::structured_mesh(nx, ny, 1, [&](const Eigen::Vector3d& u) { return Eigen::Vector3d(L * u.x(), H * u.y(), t * u.z()); });
+    ElementLaw law;
+    law.neo_hookean = {G, E * nu / ((1 + nu) * (1 - 2 * nu))};
+    FeModel m;
+    m.points = mesh.points;
+    m.tets = mesh.tets;
+    m.laws = {law};
+    m.law_of.assign(mesh.tets.size(), 0);
+    m.supports.push_back({"clamped", mesh.nodes_on(0, 0), {true, true, true}});
+    m.tractions.push_back({"shear", mesh.faces_on(0, 1), Eigen::Vector3d(0, load_scale / (H * t), 0), Curve::constant(1)});
+    MechanicsProblem pb(std::move(m));
+    MechanicsState s = pb.initial_state();
+    ASSERT_TRUE(test::solve_in_steps(pb, s, 1, 1e-10).completed);
+    double sum = 0;
+    for (int j = 0; j <= ny; ++j)
+      for (int k = 0; k <= 1; ++k) sum += s.u(3 * mesh.node(nx, j, k) + 1);
+    tip[n] = sum / (2 * (ny + 1)) / load_scale;
+    std::cout << "cantilever " << nx << " x " << ny << ": tip " << tip[n] << " (Timoshenko " << timoshenko << ")\n";
+    EXPECT_LT(tip[n], timoshenko) << "a conforming displacement element is stiffer than the beam";
+  }
+  const double ratio = (tip[24] - tip[12]) / (tip[48] - tip[24]);
+  EXPECT_GT(ratio, 2.5) << "second-order convergence (ratio 4 in the limit)";
+  const double extrapolated = tip[48] + (tip[48] - tip[24]) / (ratio - 1);
+  std::cout << "cantilever: extrapolated " << extrapolated << "\n";
+  EXPECT_NEAR(extrapolated, timoshenko, 0.01 * timoshenko);
+}
+
+// Cook's membrane in linear elasticity (E = 1, nu = 1/3, a total shear force of 1, plane stress
+// as a thin slab with free faces): the tip displacement converges monotonically from below.
+// The converged value, about 25.1, is 4.7 % above the 23.96 usually quoted for this problem
+// (Cook et al. 1989); an independent plane-stress CST code on the same geometry and load gives
+// 24.79 (64 x 64) and 25.03 (128 x 128), so the gap is in the reference as quoted, not in the
+// element (docs/solve.md). The assertion is the convergence.
+TEST(CooksMembrane, LinearLimitConvergesMonotonically) {
+  const double load_scale = 1e-3, thickness = 1;
+  std::map<int, double> tip;
+  for (int n : {8, 16, 32, 64}) {
+    const auto mesh = test::structured_mesh(n, n, 1, [&](const Eigen::Vector3d& u) {
+      const double x = 48 * u.x(), y_low = 44 * u.x(), y_high = 44 + 16 * u.x();
+      return Eigen::Vector3d(x, y_low + (y_high - y_low) * u.y(), thickness * u.z());
+    });
+    const double E = 1, nu = 1.0 / 3;
+    ElementLaw law;
+    law.neo_hookean = {E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))};
+    FeModel m;
+    m.points = mesh.points;
+    m.tets = mesh.tets;
+    m.laws = {law};
+    m.law_of.assign(mesh.tets.size(), 0);
+    m.supports.push_back({"clamped", mesh.nodes_on(0, 0), {true, true, true}});
+    m.tractions.push_back({"shear", mesh.faces_on(0, 1), Eigen::Vector3d(0, load_scale / (16 * thickness), 0), Curve::constant(1)});
+    MechanicsProblem pb(std::move(m));
+    MechanicsState s = pb.initial_state();
+    ASSERT_TRUE(test::solve_in_steps(pb, s, 1, 1e-10).completed);
+    tip[n] = 0.5 * (s.u(3 * mesh.node(n, n, 0) + 1) + s.u(3 * mesh.node(n, n, 1) + 1)) / load_scale;
+    std::cout << "Cook's membrane, linear, plane stress, " << n << " x " << n << ": tip " << tip[n] << "\n";
+  }
+  for (int n : {8, 16}) {
+    EXPECT_GT(tip[2 * n], tip[n]);
+    EXPECT_GT((tip[2 * n] - tip[n]) / (tip[4 * n] - tip[2 * n]), 2.0) << "the increments shrink from " << n;
+  }
+  EXPECT_NEAR(tip[64], 24.79, 0.01 * 24.79) << "the independent CST value at 64 x 64 (different element, same limit)";
+}
