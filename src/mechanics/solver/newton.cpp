@@ -122,6 +122,14 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
       result.failure = "the residual diverged";
       return result;
     }
+    // a step that is going nowhere is cut back early rather than after max_iterations: each
+    // iteration is a factorisation
+    const int back = cfg.stagnation_window;
+    if (back > 0 && it > back + 2 && rec.residual_u > 0.5 * result.iterations[result.iterations.size() - 1 - static_cast<std::size_t>(back)].residual_u) {
+      result.failure = fmt::format("the residual stagnates ({:.3g} N after {} iterations, {:.3g} N {} iterations before)", rec.residual_u, it,
+                                   result.iterations[result.iterations.size() - 1 - static_cast<std::size_t>(back)].residual_u, back);
+      return result;
+    }
   }
   result.failure = fmt::format("no convergence in {} iterations (last force residual {:.3g} N, first {:.3g} N)", cfg.max_iterations,
                                result.iterations.empty() ? 0.0 : result.iterations.back().residual_u, r0);

@@ -29,6 +29,8 @@ struct NewtonSettings {
   int line_search_max = 5;
   double line_search_ratio = 0.8;
   double min_step = 0.1;
+  // give up on the step when |R_u| has not halved over this many iterations (0: never)
+  int stagnation_window = 4;
   // modified Newton: keep the factorised tangent while each iteration cuts |R_u| below
   // reuse_ratio times the last (see newton.cpp). Off by default: on the chapter-2 solve it
   // took 19 factorisations and 125 s instead of 17 and 104 s (the muscle's tangent changes
