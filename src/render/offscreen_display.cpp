@@ -1,14 +1,13 @@
 #include "render/offscreen_display.h"
 
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
-#include <thread>
 
 namespace pneuma::render {
 
@@ -24,10 +23,6 @@ void stop_xvfb() {
   }
 }
 
-bool socket_exists(int display) {
-  return std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(display));
-}
-
 }  // namespace
 
 bool ensure_display(std::string& why_not) {
@@ -38,38 +33,56 @@ bool ensure_display(std::string& why_not) {
     why_not = "no X display and no Xvfb (install the Debian package xvfb)";
     return false;
   }
-  // A display number unlikely to clash: derived from the pid, skipping ones in use.
-  int display = 100 + static_cast<int>(::getpid() % 800);
-  while (socket_exists(display) || std::filesystem::exists("/tmp/.X" + std::to_string(display) + "-lock")) ++display;
-  const std::string name = ":" + std::to_string(display);
+  // Xvfb picks a free display itself and writes its number to a pipe (-displayfd): no race
+  // with other Pneuma processes starting their own server at the same moment (choosing a
+  // number here and waiting for its socket could connect to another process's server, which
+  // vanishes when that process exits).
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    why_not = "cannot start Xvfb (no pipe)";
+    return false;
+  }
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::setpgid(0, 0);
+    ::close(fds[0]);
     ::freopen("/dev/null", "w", stdout);
     ::freopen("/dev/null", "w", stderr);
-    ::execl(xvfb, xvfb, name.c_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
+    const std::string fd = std::to_string(fds[1]);
+    ::execl(xvfb, xvfb, "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
     ::_exit(127);
   }
+  ::close(fds[1]);
   if (pid < 0) {
+    ::close(fds[0]);
     why_not = "cannot start Xvfb";
     return false;
   }
   g_xvfb = pid;
   std::atexit(stop_xvfb);
+  // the display number, then a newline, once the server accepts connections
+  std::string number;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!socket_exists(display)) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
+  for (;;) {
+    pollfd p{fds[0], POLLIN, 0};
+    const int left = static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count());
+    if (left <= 0 || ::poll(&p, 1, left) <= 0) {
+      ::close(fds[0]);
+      why_not = "Xvfb did not start within 10 s";
+      return false;
+    }
+    char c = 0;
+    if (::read(fds[0], &c, 1) != 1) {
+      ::close(fds[0]);
       g_xvfb = -1;
       why_not = "Xvfb exited at start";
       return false;
     }
-    if (std::chrono::steady_clock::now() > deadline) {
-      why_not = "Xvfb did not start within 10 s";
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (c == '\n') break;
+    number += c;
   }
+  ::close(fds[0]);
+  const std::string name = ":" + number;
   ::setenv("DISPLAY", name.c_str(), 1);
   return true;
 }
