@@ -18,12 +18,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/vtk_mesh_io.h"
-#include "io/yaml_reader.h"
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/solver/linear_solver.h"
-#include "simulation/model_builder.h"
-#include "simulation/scenario.h"
+#include "simulation/solve_case.h"
 
 using namespace pneuma;
 using namespace pneuma::mechanics;
@@ -70,13 +67,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const auto sc = simulation::read_scenario(YamlDocument::load_file(scenario));
-    io::CellFields fields;
-    const auto mesh = io::read_mesh_vtu(model, &fields);
-    std::ifstream lin(landmarks);
-    const auto lm = nlohmann::json::parse(lin);
-    auto built = simulation::build_model(mesh, fields, lm, sc, landmarks);
-    MechanicsProblem pb(std::move(built.fe));
+    auto input = simulation::read_solve_case(model, landmarks, scenario);
+    const simulation::Scenario& sc = input.scenario;
+    MechanicsProblem pb(std::move(input.built.fe));
     MechanicsState s = pb.initial_state();
     Eigen::VectorXd R(pb.unknowns());
     Sparse K;

@@ -1,7 +1,6 @@
 // pneuma-solve: see stages/solve/spec.cpp and docs/solve.md.
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -10,17 +9,14 @@
 #include "catalog.h"
 #include "core/atomic_output.h"
 #include "core/log.h"
-#include "io/json_file.h"
 #include "io/stage_cli.h"
 #include "io/vtk_mesh_io.h"
-#include "io/yaml_reader.h"
 #include "anatomy/label_colours.h"
 #include "anatomy/label_schema.h"
 #include "mechanics/assembly/mechanics_problem.h"
 #include "meshing/mesh_topology.h"
 #include "render/mesh_render.h"
-#include "simulation/model_builder.h"
-#include "simulation/scenario.h"
+#include "simulation/solve_case.h"
 
 namespace fs = std::filesystem;
 using namespace pneuma;
@@ -82,12 +78,9 @@ void write_pictures(const simulation::BuiltModel& built, const MechanicsProblem&
 
 void run(StageContext& ctx) {
   const auto t_start = Clock::now();
-  const YamlDocument doc = YamlDocument::load_file(ctx.input("scenario"));
-  const simulation::Scenario sc = simulation::read_scenario(doc);
-  io::CellFields fields;
-  const meshing::TetMesh mesh = io::read_mesh_vtu(ctx.input("model"), &fields);
-  const nlohmann::json landmarks = io::read_json_file(ctx.input("landmarks"));
-  simulation::BuiltModel built = simulation::build_model(mesh, fields, landmarks, sc, ctx.input("landmarks").string());
+  simulation::SolveCase input = simulation::read_solve_case(ctx.input("model"), ctx.input("landmarks"), ctx.input("scenario"));
+  const simulation::Scenario& sc = input.scenario;
+  simulation::BuiltModel& built = input.built;
   for (const auto& n : built.notes) log::info("{}", n);
   const std::vector<simulation::Probe>& probes = built.probes;
   MechanicsProblem pb(std::move(built.fe));  // built.fe is pb.model() from here
@@ -112,15 +105,15 @@ void run(StageContext& ctx) {
   nlohmann::json steps = nlohmann::json::array();
   StepCallbacks cb;
   cb.iteration = [&](double t, double dt, const NewtonIteration& it) {
-    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}{}", t, dt, it.iteration, it.residual_u,
-              it.residual_p, it.increment, it.step, it.fresh_tangent ? "" : " (kept tangent)");
+    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}", t, dt, it.iteration, it.residual_u,
+              it.residual_p, it.increment, it.step);
   };
   cb.cutback = [&](double t, double dt, const std::string& why) { log::warn("step to t {:.4g} s (dt {:.3g}) failed, cutting back: {}", t, dt, why); };
   cb.converged = [&](const StepRecord& r, const MechanicsState& s, bool output) {
     log::info("step {} converged at t {:.4g} s in {} iterations{}", r.step, r.time, r.iterations, r.cutbacks ? fmt::format(" after {} cut-backs", r.cutbacks) : "");
     probe_row(r.time, r.step, s);
     nlohmann::json its = nlohmann::json::array();
-    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}});
+    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}});
     steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
     if (output) {
       const std::string name = fmt::format("step_{:04d}.vtu", r.step);

@@ -77,13 +77,7 @@ TEST(LinearElasticBending, SlenderCantileverTendsToTimoshenko) {
   for (int n : {12, 24, 48}) {
     const int nx = 4 * n, ny = n / 4;
     const auto mesh = test::structured_mesh(nx, ny, 1, [&](const Eigen::Vector3d& u) { return Eigen::Vector3d(L * u.x(), H * u.y(), t * u.z()); });
-    ElementLaw law;
-    law.neo_hookean = {G, E * nu / ((1 + nu) * (1 - 2 * nu))};
-    FeModel m;
-    m.points = mesh.points;
-    m.tets = mesh.tets;
-    m.laws = {law};
-    m.law_of.assign(mesh.tets.size(), 0);
+    FeModel m = test::single_law_model(mesh.points, mesh.tets, test::linear_elastic_law(E, nu));
     m.supports.push_back({"clamped", mesh.nodes_on(0, 0), {true, true, true}});
     m.tractions.push_back({"shear", mesh.faces_on(0, 1), Eigen::Vector3d(0, load_scale / (H * t), 0), Curve::constant(1)});
     MechanicsProblem pb(std::move(m));
@@ -113,18 +107,8 @@ TEST(CooksMembrane, LinearLimitConvergesMonotonically) {
   const double load_scale = 1e-3, thickness = 1;
   std::map<int, double> tip;
   for (int n : {8, 16, 32, 64}) {
-    const auto mesh = test::structured_mesh(n, n, 1, [&](const Eigen::Vector3d& u) {
-      const double x = 48 * u.x(), y_low = 44 * u.x(), y_high = 44 + 16 * u.x();
-      return Eigen::Vector3d(x, y_low + (y_high - y_low) * u.y(), thickness * u.z());
-    });
-    const double E = 1, nu = 1.0 / 3;
-    ElementLaw law;
-    law.neo_hookean = {E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))};
-    FeModel m;
-    m.points = mesh.points;
-    m.tets = mesh.tets;
-    m.laws = {law};
-    m.law_of.assign(mesh.tets.size(), 0);
+    const auto mesh = test::cooks_membrane_mesh(n, thickness);
+    FeModel m = test::single_law_model(mesh.points, mesh.tets, test::linear_elastic_law(1, 1.0 / 3));
     m.supports.push_back({"clamped", mesh.nodes_on(0, 0), {true, true, true}});
     m.tractions.push_back({"shear", mesh.faces_on(0, 1), Eigen::Vector3d(0, load_scale / (16 * thickness), 0), Curve::constant(1)});
     MechanicsProblem pb(std::move(m));

@@ -22,23 +22,14 @@ namespace {
 
 // Symmetry supports on the three planes through the origin; the x = L face loaded.
 FeModel block_model(const test::StructuredMesh& mesh, const ElementLaw& law) {
-  FeModel m;
-  m.points = mesh.points;
-  m.tets = mesh.tets;
-  m.laws = {law};
-  m.law_names = {"block"};
-  m.law_of.assign(mesh.tets.size(), 0);
+  FeModel m = test::single_law_model(mesh.points, mesh.tets, law, "block");
   test::add_symmetry_supports(m);
   return m;
 }
 
 // Both x faces held in every component (isometric ends).
 FeModel clamped_model(const test::StructuredMesh& mesh, const ElementLaw& law) {
-  FeModel m;
-  m.points = mesh.points;
-  m.tets = mesh.tets;
-  m.laws = {law};
-  m.law_of.assign(mesh.tets.size(), 0);
+  FeModel m = test::single_law_model(mesh.points, mesh.tets, law, "block");
   m.supports.push_back({"left", mesh.nodes_on(0, 0), {true, true, true}});
   m.supports.push_back({"right", mesh.nodes_on(0, 1), {true, true, true}});
   return m;
@@ -186,7 +177,6 @@ TEST(MechanicsVerification, NewtonConvergesQuadratically) {
   NewtonSettings cfg;
   cfg.residual_tol = 1e-13;
   cfg.line_search = false;
-  cfg.reuse_tangent = false;  // full Newton: the order is the consistent tangent's
   NewtonTimes times;
   const NewtonResult r = newton_solve(pb, s, 1, *solver, cfg, times);
   ASSERT_TRUE(r.converged) << r.failure;

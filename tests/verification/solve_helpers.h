@@ -2,12 +2,34 @@
 // What the verification tests share around a solve: symmetry supports on the coordinate
 // planes and a run in equal steps of the load curve's time [0, 1].
 #include <cmath>
+#include <array>
 #include <string>
+#include <vector>
 
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/solver/time_stepper.h"
 
 namespace pneuma::test {
+
+// One law everywhere on a mesh, no supports or loads yet.
+inline mechanics::FeModel single_law_model(const std::vector<Eigen::Vector3d>& points, const std::vector<std::array<int, 4>>& tets,
+                                           const mechanics::ElementLaw& law, const std::string& name = "body") {
+  mechanics::FeModel m;
+  m.points = points;
+  m.tets = tets;
+  m.laws = {law};
+  m.law_names = {name};
+  m.law_of.assign(tets.size(), 0);
+  return m;
+}
+
+// The compressible neo-Hookean law with the small-strain moduli of (E, nu): linear elastic
+// under a small enough load.
+inline mechanics::ElementLaw linear_elastic_law(double E, double nu) {
+  mechanics::ElementLaw law;
+  law.neo_hookean = {E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))};
+  return law;
+}
 
 // Each node on the plane x_axis = 0 held in that component only.
 inline void add_symmetry_supports(mechanics::FeModel& m) {

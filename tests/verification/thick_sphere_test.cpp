@@ -92,12 +92,7 @@ Inflation inflate(int n_radial, int n_surface, double pressure) {
   ElementLaw law;
   law.neo_hookean = {kMu, 0};
   law.volumetric = Volumetric::Mixed;
-  FeModel m;
-  m.points = mesh.points;
-  m.tets = mesh.tets;
-  m.laws = {law};
-  m.law_names = {"shell"};
-  m.law_of.assign(mesh.tets.size(), 0);
+  FeModel m = test::single_law_model(mesh.points, mesh.tets, law, "shell");
   test::add_symmetry_supports(m);
   m.pressures.push_back({"inflation", mesh.inner_faces, pressure, Curve::ramp(0, 1, 0, 1)});
   MechanicsProblem pb(std::move(m));

@@ -31,32 +31,20 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
   pb.impose_supports(s, t);  // the prescribed displacements of this time; the free unknowns follow
   const MechanicsState start = s;
   double r0 = 0, e0 = 0;
-  // Modified Newton where it pays: after an iteration that cut the force residual by more
-  // than reuse_ratio, the next one keeps the factorised tangent (no assembly of K, no
-  // factorisation: the residual is the line search's last); one that converges more slowly
-  // than that has the tangent refreshed. The factorisation is most of an iteration's cost.
-  bool reuse = false;
-  AssemblyReport rep;
   for (int it = 1; it <= cfg.max_iterations; ++it) {
-    const bool fresh = !reuse;
-    if (fresh) {
-      auto t0 = Clock::now();
-      rep = pb.assemble(s, t, R, &K);
-      times.assembly_s += since(t0);
-      if (!rep.valid) {
-        result.failure = fmt::format("element {} inverted or gave a non-finite value", rep.first_bad_element);
-        result.bad_element = rep.first_bad_element;
-        return result;
-      }
-      if (!solver.factorise(K)) {
-        result.failure = fmt::format("the tangent matrix could not be factorised ({}): a mechanism (too few supports?) or an unstable material state", solver.name());
-        return result;
-      }
-      ++times.factorisations;
-    } else {
-      R = R_trial;  // the residual at s, from the last line search
+    auto t0 = Clock::now();
+    const AssemblyReport rep = pb.assemble(s, t, R, &K);
+    times.assembly_s += since(t0);
+    if (!rep.valid) {
+      result.failure = fmt::format("element {} inverted or gave a non-finite value", rep.first_bad_element);
+      result.bad_element = rep.first_bad_element;
+      return result;
     }
     if (it == 1) r0 = rep.residual_u_norm;
+    if (!solver.factorise(K)) {
+      result.failure = fmt::format("the tangent matrix could not be factorised ({}): a mechanism (too few supports?) or an unstable material state", solver.name());
+      return result;
+    }
     Eigen::VectorXd dx = solver.solve(-R);
     if (!dx.allFinite()) {
       result.failure = "the linear solve gave non-finite values";
@@ -70,7 +58,7 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
     for (int ls = 0;; ++ls) {
       MechanicsState x = s;
       pb.apply(x, dx, step);
-      const auto t0 = Clock::now();
+      t0 = Clock::now();
       trial = pb.assemble(x, t, R_trial, nullptr);
       times.assembly_s += since(t0);
       if (!trial.valid) {
@@ -87,19 +75,12 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
       const double next = g0 * step / (g0 - g);
       step = std::clamp(std::isfinite(next) && next > 0 ? next : step / 2, cfg.min_step, 1.0);
     }
-    if (!trial.valid && !fresh) {
-      reuse = false;  // the old tangent led astray: retry from s with a fresh one
-      continue;
-    }
     if (!trial.valid) {
       result.failure = fmt::format("element {} inverts along the Newton direction, even at step {}", trial.first_bad_element, cfg.min_step);
       result.bad_element = trial.first_bad_element;
       return result;
     }
     pb.apply(s, dx, step);
-    reuse = cfg.reuse_tangent && trial.residual_u_norm < cfg.reuse_ratio * rep.residual_u_norm &&
-            trial.residual_p_norm <= std::max(rep.residual_p_norm, p_tol);
-    rep = trial;
     NewtonIteration rec;
     rec.iteration = it;
     rec.residual_u = trial.residual_u_norm;
@@ -107,7 +88,6 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, double 
     rec.increment = step * displacement_norm(pb, dx);
     rec.energy = std::abs(step * dx.dot(R_trial));
     rec.step = step;
-    rec.fresh_tangent = fresh;
     result.iterations.push_back(rec);
     if (on_iteration) on_iteration(rec);
     const double u_step = (s.u - start.u).norm();

@@ -31,23 +31,15 @@ struct NewtonSettings {
   double min_step = 0.1;
   // give up on the step when |R_u| has not halved over this many iterations (0: never)
   int stagnation_window = 4;
-  // modified Newton: keep the factorised tangent while each iteration cuts |R_u| below
-  // reuse_ratio times the last (see newton.cpp). Off by default: on the chapter-2 solve it
-  // took 19 factorisations and 125 s instead of 17 and 104 s (the muscle's tangent changes
-  // too much within a step for a kept one to converge fast)
-  bool reuse_tangent = false;
-  double reuse_ratio = 0.25;
 };
 
 struct NewtonIteration {
   int iteration = 0;
   double residual_u = 0, residual_p = 0, increment = 0, energy = 0, step = 1;
-  bool fresh_tangent = true;  // false: the factorised tangent of an earlier iteration
 };
 
 struct NewtonTimes {
   double assembly_s = 0;
-  int factorisations = 0;
 };
 
 struct NewtonResult {
