@@ -64,6 +64,79 @@ steps:
       landmarks: fibres/landmarks.json
       pictures: fibres/pictures
 
+  # The case's 4D-CT registered to its reference phase (ITK diffeomorphic demons, docs/measure.md);
+  # on the sample, the phantom's ground-truth fields say how far off the registration is.
+  register_fourdct:
+    stage: register
+    inputs:
+      fourdct: "${case.fourdct}"
+      tissue: "${labels.tissue}"
+      truth: "${phantom.fourdct}"
+    outputs:
+      fields: fourdct/registration/fields
+      report: fourdct/registration/registration_report.json
+
+  # The motion metrics (DESIGN.md's definitions) of the registered 4D-CT ...
+  measure_fourdct:
+    stage: measure
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      fields: "${register_fourdct.fields}"
+      tissue: "${labels.tissue}"
+    outputs:
+      metrics: measure/fourdct/metrics.json
+      tables: measure/fourdct/tables
+    params:
+      name: 4D-CT (registered)
+
+  # ... and of the phantom's ground truth, to check them against.
+  measure_phantom_truth:
+    stage: measure
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      fields: "${phantom.fourdct}"
+      tissue: "${labels.tissue}"
+    outputs:
+      metrics: measure/phantom_truth/metrics.json
+      tables: measure/phantom_truth/tables
+    params:
+      name: phantom ground truth
+
+  # The simulated motion measured the same way: all inspiratory intercostals (chapter 2), the
+  # sample's breathing solve until the closed pleural cavity lands (docs/breathing.md).
+  measure_all_inspiratory:
+    stage: measure
+    inputs:
+      model: "${fibres.model}"
+      landmarks: "${fibres.landmarks}"
+      results: "${solve_all_inspiratory.results}"
+      probes: "${solve_all_inspiratory.probes}"
+    outputs:
+      metrics: measure/all_inspiratory/metrics.json
+      tables: measure/all_inspiratory/tables
+    params:
+      name: "simulation: inspiratory intercostals"
+
+  # The validation report: every motion against the literature's targets
+  # (config/validation_targets.yaml, docs/report.md). Opens offline in any browser.
+  report:
+    stage: report
+    inputs:
+      metrics:
+        - "${measure_all_inspiratory.metrics}"
+        - "${measure_fourdct.metrics}"
+        - "${measure_phantom_truth.metrics}"
+      targets: config/validation_targets.yaml
+      registration:
+        - "${register_fourdct.report}"
+      pictures:
+        - "${solve_all_inspiratory.pictures}"
+    outputs:
+      report: report.html
+      summary: report.json
+
   # Thesis chapter 2 on the sample model (config/scenarios/, docs/solve.md): the external and
   # the internal intercostal of interspace 5 alone, the external with craniocaudal fibres, and
   # all inspiratory / all expiratory intercostals together.
@@ -374,4 +447,4 @@ targets:
   breathing: [solve_quiet_breathing, solve_quiet_breathing_resistance]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 
-default: [labels, mesh, fibres, phantom]
+default: [labels, mesh, fibres, phantom, report]

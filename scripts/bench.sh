@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
 # usage: scripts/bench.sh [NAME...]
-#   names: driver_noop labels mesh solve solve_scaling cooks breathing (default: all but breathing,
+#   names: driver_noop labels mesh solve solve_scaling cooks register breathing (default: all but breathing,
 #   which takes longer than the rest together)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -12,7 +12,7 @@ results="$build/bench-results"
 data="$build/bench-data"
 mkdir -p "$results" "$data"
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve solve_scaling cooks)
+[ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve solve_scaling cooks register)
 # the sample model at a mesh size_scale: tissue labels, mesh, fibres under $data/scale_<s>/
 sample_model() {
   local s="$1" dir="$data/scale_$1"
@@ -126,6 +126,25 @@ PY
         --scenario "$root/config/scenarios/ch4_quiet_breathing.yaml" --results "$data/scale_$s/breathing/results" \
         --probes "$data/scale_$s/breathing/probes.csv" --log "$data/scale_$s/breathing/solver_log.json" -q
       /usr/bin/python3 "$root/scripts/solve_split.py" "$data/scale_$s/breathing/solver_log.json" "$results/breathing_split_scale_$s.json"
+      ;;
+    register)
+      # the sample 4D-CT (10 phases, 3 mm) registered to phase 00 with the stage's defaults;
+      # goal <= 5 min on 2 cores. The error against the phantom's ground truth is in the report.
+      [ -f "$data/phantom_fields/4dct/displacement_05.nii.gz" ] || "$bin/pneuma-phantom" --segmentation "$data/phantom_fields/seg.nii.gz" \
+        --ct "$data/phantom_fields/ct.nii.gz" --fourdct "$data/phantom_fields/4dct" -q
+      [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+        --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+      rm -rf "$data/registration"
+      "$bin/bench_run_timed" --name register_sample --repeats 1 --goal 300 --json "$results/register_sample.json" -- \
+        "$bin/pneuma-register" --fourdct "$root/sample_data/phantom/4dct" --tissue "$data/tissue.nii.gz" --truth "$data/phantom_fields/4dct" \
+        --fields "$data/registration/fields" --report "$data/registration/registration_report.json" -q
+      /usr/bin/python3 - "$data/registration/registration_report.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for ph in r["phases"]:
+    if "error_lungs" in ph and ph["phase"]:
+        print(f"phase {ph['phase']:02d}: {ph['seconds']} s, error lungs {ph['error_lungs']['mean_mm']} mm, chest wall {ph['error_chest_wall']['mean_mm']} mm")
+PY
       ;;
     cooks)
       # Cook's membrane 32 x 32, mixed: wall time of the solve; the FEBio deck beside it

@@ -8,4 +8,4 @@ build="${PNEUMA_BUILD_DIR:-$root/build}"
 cd "$root"
 "$build/bin/pneuma" run -f pipeline.yaml -j "${PNEUMA_JOBS:-2}" "$@"
 echo
-echo "pneuma: results are in out/sample/ (labels/, mesh/ with mesh_report.json, phantom/; pictures in each pictures/ or overlays/ folder)"
+echo "pneuma: the validation report is out/sample/report.html (open it in a browser); every stage's results are in out/sample/"

@@ -7,7 +7,7 @@ target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAK
 target_link_libraries(pneuma_core PUBLIC fmt::fmt OpenSSL::Crypto Threads::Threads Eigen3::Eigen)
 pneuma_warnings(pneuma_core)
 
-add_library(pneuma_io STATIC io/yaml_reader.cpp io/params.cpp io/stage_cli.cpp io/json_file.cpp)
+add_library(pneuma_io STATIC io/yaml_reader.cpp io/params.cpp io/stage_cli.cpp io/json_file.cpp io/csv_table.cpp)
 target_link_libraries(pneuma_io PUBLIC pneuma_core yaml-cpp nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 pneuma_warnings(pneuma_io)
 
@@ -18,12 +18,12 @@ pneuma_warnings(pneuma_driver)
 
 # ITK adapter: the only place ITK types appear.
 # itk_raw_io.cpp sees ITK and no Eigen; image_io.cpp sees Eigen and no ITK.
-add_library(pneuma_itk_raw STATIC imaging/itk_raw_io.cpp)
+add_library(pneuma_itk_raw STATIC imaging/itk_raw_io.cpp imaging/itk_demons.cpp)
 target_include_directories(pneuma_itk_raw PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(pneuma_itk_raw SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_link_libraries(pneuma_itk_raw PRIVATE fmt::fmt ${ITK_LIBRARIES})
 pneuma_warnings(pneuma_itk_raw)
-add_library(pneuma_imaging STATIC imaging/image_io.cpp imaging/reorient.cpp)
+add_library(pneuma_imaging STATIC imaging/image_io.cpp imaging/reorient.cpp imaging/registration.cpp)
 target_link_libraries(pneuma_imaging PUBLIC pneuma_core PRIVATE pneuma_itk_raw)
 pneuma_warnings(pneuma_imaging)
 
@@ -73,11 +73,16 @@ target_link_libraries(pneuma_mechanics PUBLIC pneuma_core PRIVATE pneuma_suitesp
 pneuma_warnings(pneuma_mechanics)
 
 # Fibre rules: muscle identity, harmonic frames, fibres, fragments, activation maps, landmarks.
-file(READ ${PROJECT_SOURCE_DIR}/config/activation_thesis.yaml PNEUMA_ACTIVATION_THESIS_YAML)
-file(WRITE ${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h.in
-     "#pragma once\n// Generated from config/activation_thesis.yaml.\ninline constexpr const char* kActivationThesisYaml = R\"PNEUMA(@PNEUMA_ACTIVATION_THESIS_YAML@)PNEUMA\";\n")
-configure_file(${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h.in ${CMAKE_BINARY_DIR}/generated/activation_thesis_yaml.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/activation_thesis.yaml)
+# pneuma_embed_text(<config file> <header> <constant>): the file's text as a C++ string
+# constant in generated/<header>, regenerated when the file changes.
+function(pneuma_embed_text file header constant)
+  file(READ ${PROJECT_SOURCE_DIR}/${file} PNEUMA_EMBEDDED_TEXT)
+  file(WRITE ${CMAKE_BINARY_DIR}/generated/${header}.in
+       "#pragma once\n// Generated from ${file}.\ninline constexpr const char* ${constant} = R\"PNEUMA(@PNEUMA_EMBEDDED_TEXT@)PNEUMA\";\n")
+  configure_file(${CMAKE_BINARY_DIR}/generated/${header}.in ${CMAKE_BINARY_DIR}/generated/${header} @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${file})
+endfunction()
+pneuma_embed_text(config/activation_thesis.yaml activation_thesis_yaml.h kActivationThesisYaml)
 add_library(pneuma_fibres STATIC
   anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp anatomy/fibres/element_field_smoothing.cpp
   anatomy/fibres/intercostal_fibres.cpp anatomy/fibres/diaphragm_fibres.cpp anatomy/fibres/fragments.cpp
@@ -99,3 +104,16 @@ add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_bu
             simulation/solve_case.cpp simulation/breathing_probes.cpp simulation/contact_split.cpp)
 target_link_libraries(pneuma_simulation PUBLIC pneuma_mechanics pneuma_io pneuma_anatomy pneuma_fibres pneuma_vtk_io PRIVATE fmt::fmt)
 pneuma_warnings(pneuma_simulation)
+
+# Measurements: rib angles, diaphragm lines, volumes, landmark statistics (DESIGN.md's definitions).
+add_library(pneuma_measure STATIC measure/tet_locator.cpp measure/rib_rotation.cpp measure/diaphragm_line.cpp
+            measure/motion_metrics.cpp measure/measure_reference.cpp measure/mesh_motion.cpp measure/field_motion.cpp
+            measure/landmark_pairs.cpp measure/field_error.cpp)
+target_link_libraries(pneuma_measure PUBLIC pneuma_core pneuma_anatomy nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+pneuma_warnings(pneuma_measure)
+
+# The validation report: targets (config/validation_targets.yaml, built in as the default) and HTML.
+pneuma_embed_text(config/validation_targets.yaml validation_targets_yaml.h kValidationTargetsYaml)
+add_library(pneuma_report STATIC report/html.cpp report/validation_targets.cpp)
+target_link_libraries(pneuma_report PUBLIC pneuma_io PRIVATE fmt::fmt)
+pneuma_warnings(pneuma_report)

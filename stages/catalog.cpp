@@ -10,6 +10,9 @@ const std::vector<const StageSpec*>& stage_catalog() {
       &solve_stage_spec(),
       &export_febio_stage_spec(),
       &sweep_stage_spec(),
+      &register_stage_spec(),
+      &measure_stage_spec(),
+      &report_stage_spec(),
       &phantom_stage_spec(),
       &selftest_stage_spec(),
   };

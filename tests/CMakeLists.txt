@@ -62,7 +62,7 @@ pneuma_test(test_sample_data
   DEPENDS pneuma-phantom)
 target_compile_definitions(test_sample_data PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pneuma_test(test_imaging
-  SOURCES unit/imaging/image_io_test.cpp
+  SOURCES unit/imaging/image_io_test.cpp unit/imaging/registration_test.cpp
   LIBS pneuma_imaging pneuma_itk_raw)
 target_include_directories(test_imaging PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_imaging PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -113,3 +113,19 @@ pneuma_test(test_simulation
   SOURCES unit/simulation/febio_export_test.cpp unit/simulation/fragment_sweep_test.cpp unit/simulation/contact_split_test.cpp unit/simulation/scenario_breathing_test.cpp
   LIBS pneuma_simulation fmt::fmt)
 target_include_directories(test_simulation PRIVATE ${PROJECT_SOURCE_DIR}/src)
+pneuma_test(test_measure
+  SOURCES unit/measure/rib_rotation_test.cpp unit/measure/motion_sources_test.cpp unit/measure/landmark_pairs_test.cpp
+  LIBS pneuma_measure pneuma_anatomy)
+target_include_directories(test_measure PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_measure PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_measure_stage WHOLE
+  SOURCES pipeline/measure_stage_test.cpp
+  LIBS pneuma_vtk_io pneuma_core
+  LABELS pipeline
+  DEPENDS pneuma-measure pneuma-register pneuma-phantom pneuma-labels pneuma-mesh pneuma-fibres)
+target_include_directories(test_measure_stage PRIVATE ${PROJECT_SOURCE_DIR}/src)
+pneuma_test(test_report_stage
+  SOURCES pipeline/report_stage_test.cpp
+  LIBS pneuma_core
+  LABELS pipeline
+  DEPENDS pneuma-report)

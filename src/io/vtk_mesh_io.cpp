@@ -4,6 +4,7 @@
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -15,6 +16,10 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+
+#include <fstream>
+#include <iterator>
+#include <regex>
 
 #include <fmt/format.h>
 
@@ -46,6 +51,32 @@ void write_xml(Data* data, const fs::path& file) {
   w->SetCompressorTypeToZLib();
   if (w->Write() != 1) throw Error(file.string() + ": cannot write the VTK file");
   out.commit();
+}
+
+// One-component integer and double arrays and three-component arrays of `data` into `out`
+// (CellFields or PointFields), each checked to have one value per cell or point.
+template <typename Fields>
+void read_arrays(vtkFieldData* data, vtkIdType count, const char* what, const std::string& skip, const fs::path& file, Fields& out) {
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a) {
+    vtkDataArray* arr = data->GetArray(a);
+    if (!arr || !arr->GetName() || arr->GetName() == skip) continue;
+    const std::string name = arr->GetName();
+    const vtkIdType n = arr->GetNumberOfTuples();
+    if (n != count) throw InputError(fmt::format("{}: {} array '{}' has {} values for {} {}s", file.string(), what, name, n, count, what));
+    if (auto* ia = vtkIntArray::SafeDownCast(arr); ia && ia->GetNumberOfComponents() == 1) {
+      std::vector<int> v(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = ia->GetValue(i);
+      out.ints.emplace_back(name, std::move(v));
+    } else if (auto* da = vtkDoubleArray::SafeDownCast(arr); da && da->GetNumberOfComponents() == 1) {
+      std::vector<double> v(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = da->GetValue(i);
+      out.scalars.emplace_back(name, std::move(v));
+    } else if (arr->GetNumberOfComponents() == 3) {
+      std::vector<Eigen::Vector3d> v(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i) arr->GetTuple(i, v[static_cast<std::size_t>(i)].data());
+      out.vectors.emplace_back(name, std::move(v));
+    }
+  }
 }
 
 }  // namespace
@@ -133,7 +164,9 @@ void write_surfaces_vtp(const meshing::TetMesh& m, const fs::path& file) {
   write_xml<vtkXMLPolyDataWriter>(poly.GetPointer(), file);
 }
 
-meshing::TetMesh read_mesh_vtu(const fs::path& file, CellFields* extra) {
+meshing::TetMesh read_mesh_vtu(const fs::path& file, CellFields* extra) { return read_mesh_vtu(file, extra, nullptr); }
+
+meshing::TetMesh read_mesh_vtu(const fs::path& file, CellFields* extra, PointFields* point_fields) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
   vtkNew<vtkXMLUnstructuredGridReader> r;
@@ -157,29 +190,8 @@ meshing::TetMesh read_mesh_vtu(const fs::path& file, CellFields* extra) {
                       static_cast<int>(ids->GetId(3))});
     m.tet_label.push_back(label->GetValue(c));
   }
-  if (extra) {
-    vtkCellData* cd = g->GetCellData();
-    for (int a = 0; a < cd->GetNumberOfArrays(); ++a) {
-      vtkDataArray* arr = cd->GetArray(a);
-      if (!arr || !arr->GetName() || std::string(arr->GetName()) == "label") continue;
-      const std::string name = arr->GetName();
-      const vtkIdType n = arr->GetNumberOfTuples();
-      if (n != g->GetNumberOfCells()) throw InputError(fmt::format("{}: cell array '{}' has {} values for {} cells", file.string(), name, n, g->GetNumberOfCells()));
-      if (auto* ia = vtkIntArray::SafeDownCast(arr); ia && ia->GetNumberOfComponents() == 1) {
-        std::vector<int> v(static_cast<std::size_t>(n));
-        for (vtkIdType i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = ia->GetValue(i);
-        extra->ints.emplace_back(name, std::move(v));
-      } else if (auto* da = vtkDoubleArray::SafeDownCast(arr); da && da->GetNumberOfComponents() == 1) {
-        std::vector<double> v(static_cast<std::size_t>(n));
-        for (vtkIdType i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = da->GetValue(i);
-        extra->scalars.emplace_back(name, std::move(v));
-      } else if (da && da->GetNumberOfComponents() == 3) {
-        std::vector<Eigen::Vector3d> v(static_cast<std::size_t>(n));
-        for (vtkIdType i = 0; i < n; ++i) da->GetTuple(i, v[static_cast<std::size_t>(i)].data());
-        extra->vectors.emplace_back(name, std::move(v));
-      }
-    }
-  }
+  if (extra) read_arrays(g->GetCellData(), g->GetNumberOfCells(), "cell", "label", file, *extra);
+  if (point_fields) read_arrays(g->GetPointData(), g->GetNumberOfPoints(), "point", "", file, *point_fields);
   return m;
 }
 
@@ -188,6 +200,31 @@ void write_pvd(const fs::path& file, const std::vector<std::pair<double, std::st
   for (const auto& [t, name] : files) xml += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, name);
   xml += "  </Collection>\n</VTKFile>\n";
   write_file_atomic(file, xml);
+}
+
+std::vector<std::pair<double, fs::path>> read_pvd(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open the ParaView collection");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.find("type=\"Collection\"") == std::string::npos) throw InputError(file.string() + ": not a ParaView collection (.pvd)");
+  std::vector<std::pair<double, fs::path>> out;
+  const std::regex dataset("<DataSet\\b([^>]*)>");
+  const std::regex time_attr("timestep=\"([^\"]*)\""), file_attr("file=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it) {
+    const std::string attrs = (*it)[1];
+    std::smatch t, f;
+    if (!std::regex_search(attrs, t, time_attr) || !std::regex_search(attrs, f, file_attr))
+      throw InputError(file.string() + ": a DataSet without timestep or file");
+    double time = 0;
+    try {
+      time = std::stod(t[1].str());
+    } catch (const std::exception&) {
+      throw InputError(file.string() + ": timestep '" + t[1].str() + "' is not a number");
+    }
+    out.emplace_back(time, file.parent_path() / f[1].str());
+  }
+  if (out.empty()) throw InputError(file.string() + ": the collection lists no data sets");
+  return out;
 }
 
 }  // namespace pneuma::io

@@ -34,8 +34,14 @@ void write_surfaces_vtp(const meshing::TetMesh& mesh, const std::filesystem::pat
 // integer, one-component double and three-component double cell array); throws InputError
 // naming the file.
 meshing::TetMesh read_mesh_vtu(const std::filesystem::path& file, CellFields* extra = nullptr);
+// The same, and the point arrays too (one-component integer and double, three-component
+// double): a solve's results .vtu with its `displacement` and `model_node`.
+meshing::TetMesh read_mesh_vtu(const std::filesystem::path& file, CellFields* extra, PointFields* point_fields);
 
 // A ParaView collection (.pvd) of one .vtu per time, `files` relative to the .pvd's folder.
 void write_pvd(const std::filesystem::path& file, const std::vector<std::pair<double, std::string>>& files);
+// Reads one back: each data set's time and file, the file resolved against the .pvd's folder,
+// in the order listed. Throws InputError naming the file.
+std::vector<std::pair<double, std::filesystem::path>> read_pvd(const std::filesystem::path& file);
 
 }  // namespace pneuma::io

@@ -60,12 +60,29 @@ void render_line_chart(const LineChart& chart, const std::filesystem::path& png)
     table->AddColumn(x);
     table->AddColumn(y);
     tables.push_back(table);
-    vtkPlot* line = xy->AddPlot(vtkChart::LINE);
+    const bool as_bars = chart.bars && !s.dashed;  // a dashed series is a reference line, even among bars
+    vtkPlot* line = xy->AddPlot(as_bars ? vtkChart::BAR : vtkChart::LINE);
     line->SetInputData(table, 0, 1);
-    const auto& c = kColours[k % kColours.size()];
+    const std::size_t colour = s.colour >= 0 ? static_cast<std::size_t>(s.colour) : k;
+    const auto& c = kColours[colour % kColours.size()];
     line->SetColor(c[0], c[1], c[2], 255);
-    line->SetWidth(2.0);
-    if (auto* points = vtkPlotPoints::SafeDownCast(line)) points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    if (!as_bars) line->SetWidth(2.0);
+    if (s.dashed) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    if (auto* points = vtkPlotPoints::SafeDownCast(line)) points->SetMarkerStyle(s.dashed ? vtkPlotPoints::NONE : vtkPlotPoints::CIRCLE);
+  }
+  // Head room above the data, so the legend (top right, inside) does not cover it.
+  if (chart.series.size() > 1) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& s : chart.series)
+      for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
+    if (lo <= hi) {
+      if (chart.bars) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+      const double span = std::max(hi - lo, 1e-9);
+      const double room = 0.12 * span * static_cast<double>(std::min<std::size_t>(chart.series.size(), 6));
+      vtkAxis* left = xy->GetAxis(vtkAxis::LEFT);
+      left->SetBehavior(vtkAxis::FIXED);
+      left->SetRange(chart.bars && lo >= 0 ? lo : lo - 0.05 * span, hi + room);
+    }
   }
   if (chart.integer_x) {
     double lo = 1e300, hi = -1e300;

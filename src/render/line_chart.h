@@ -1,5 +1,5 @@
 #pragma once
-// Line charts to PNG (VTK's chart module, rendered offscreen): for sweeps and reports.
+// Line and bar charts to PNG (VTK's chart module, rendered offscreen): for sweeps and reports.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -9,6 +9,8 @@ namespace pneuma::render {
 struct ChartSeries {
   std::string name;
   std::vector<double> x, y;
+  bool dashed = false;  // e.g. the bounds of a target range
+  int colour = -1;      // index into the palette; -1: the series' own position
 };
 
 struct LineChart {
@@ -16,6 +18,7 @@ struct LineChart {
   std::vector<ChartSeries> series;
   int width = 900, height = 600;
   bool integer_x = false;  // ticks on whole numbers only (fragment numbers, rib numbers)
+  bool bars = false;       // grouped bars (one group per x) instead of lines
 };
 
 // Throws pneuma::Error when no display can be had or the PNG cannot be written.

@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
   run->add_flag("-n,--dry-run", opt.dry_run, "print what would run, run nothing");
   run->add_flag("--explain", opt.explain, "print why each job runs or is up to date");
   run->add_flag("-k,--keep-going", opt.keep_going, "after a failure, go on with jobs that do not depend on it");
-  run->add_option("--force", force, "run the jobs of this stage or step even if fresh (repeatable)");
+  // One name an occurrence, so `--force a b` does not swallow the target b.
+  run->add_option("--force", force, "run the jobs of this stage or step even if fresh (repeatable: --force a --force b)")->expected(1)->allow_extra_args(false)->take_all();
   CLI::App* status = app.add_subcommand("status", "list each job as fresh or stale, with the reason");
   add_common(status, true);
   CLI::App* clean = app.add_subcommand("clean", "remove the output folders of the pipeline's cases");

@@ -37,6 +37,8 @@ PhantomParams to_params(const nlohmann::json& j) {
   p.left_dome_height = j["left_dome_height"];
   p.noise_hu = j["noise_hu"];
   p.psf_sigma = j["psf_sigma"];
+  p.lung_vessel_hu = j["lung_vessel_hu"];
+  p.lung_vessel_spacing = j["lung_vessel_spacing"];
   p.supersampling = j["supersampling"];
   p.seed = j["seed"].get<std::uint64_t>();
   p.phases = j["phases"];

@@ -6,7 +6,7 @@ const StageSpec& phantom_stage_spec() {
   using T = ParamSpec::Type;
   static const StageSpec spec{
       .name = "phantom",
-      .version = "1",
+      .version = "2",  // 2: lung vessels in the CT
       .summary = "synthetic adult-male thorax: TotalSegmentator-labelled segmentation, CT, and a 4D-CT with known motion",
       .inputs = {},
       .outputs =
@@ -29,6 +29,8 @@ const StageSpec& phantom_stage_spec() {
               {.name = "right_dome_height", .type = T::Number, .default_json = "60.0", .help = "right dome above the costophrenic line (mm)", .min = 20, .max = 90},
               {.name = "left_dome_height", .type = T::Number, .default_json = "42.0", .help = "left dome above the costophrenic line (mm)", .min = 20, .max = 90},
               {.name = "noise_hu", .type = T::Number, .default_json = "12.0", .help = "CT noise standard deviation (HU)", .min = 0, .max = 200},
+              {.name = "lung_vessel_hu", .type = T::Number, .default_json = "850", .help = "contrast of the lung vessels over the parenchyma (HU; 0: featureless lungs)", .min = 0, .max = 2000},
+              {.name = "lung_vessel_spacing", .type = T::Number, .default_json = "10", .help = "rough distance between lung vessels (mm)", .min = 3, .max = 100},
               {.name = "psf_sigma", .type = T::Number, .default_json = "0.6", .help = "CT blur after partial-volume sampling (mm)", .min = 0, .max = 5},
               {.name = "supersampling", .type = T::Integer, .default_json = "2", .help = "sub-samples per voxel edge (partial volume)", .min = 1, .max = 4},
               {.name = "seed", .type = T::Integer, .default_json = "1", .help = "noise seed", .min = 0, .max = 2147483647},

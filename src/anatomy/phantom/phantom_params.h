@@ -29,7 +29,13 @@ struct PhantomParams {
   double noise_hu = 12.0;      // standard deviation of the image noise (HU) [E]
   double psf_sigma = 0.6;      // mm, Gaussian blur after partial-volume sampling [E]
   int supersampling = 2;       // sub-samples per voxel edge for partial volume
-  std::uint64_t seed = 1;      // noise seed
+  std::uint64_t seed = 1;      // noise seed (and the lung vessels' pattern)
+  // Lung vessels: tubes along the common zero set of two smooth random fields on a lattice of
+  // this spacing, drawn in the reference state so they move with the lung. Real lung CT shows
+  // vessels and bronchi; without them the parenchyma is featureless and no registration can
+  // follow it. 0 HU turns them off. [E]
+  double lung_vessel_hu = 850;       // contrast of a vessel's core over the parenchyma (blood +40 vs lung -810)
+  double lung_vessel_spacing = 10;   // mm between vessels, roughly
   // Breathing (4D-CT)
   int phases = 10;             // phases over one breath (0: no 4D-CT)
   double period = 5.0;         // s, one breath [thesis 3.1]

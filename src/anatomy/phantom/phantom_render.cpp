@@ -5,20 +5,10 @@
 #include "anatomy/phantom/phantom_checks.h"
 #include "core/gaussian_blur.h"
 #include "core/parallel.h"
+#include "core/splitmix.h"
 #include "core/progress.h"
 
 namespace pneuma::phantom {
-
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 double gaussian_noise(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
   const std::uint64_t a = splitmix64(seed * 0x100000001B3ULL ^ splitmix64(stream) ^ splitmix64(index * 2 + 1));

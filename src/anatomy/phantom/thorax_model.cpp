@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "anatomy/totalsegmentator_ids.h"
+#include "core/splitmix.h"
 
 namespace pneuma::phantom {
 
@@ -535,6 +536,35 @@ std::uint8_t ThoraxModel::label_at(const Vec3& x) const {
   return abdominal_label(x);
 }
 
+namespace {
+
+// Smooth value noise in [-1, 1]: random values on an integer lattice, blended with C1 weights.
+double value_noise(const Vec3& q, std::uint64_t seed) {
+  const Eigen::Vector3d f = q.array().floor();
+  const Eigen::Vector3d t = q - f;
+  const Eigen::Vector3d w = t.array().square() * (3 - 2 * t.array());
+  double out = 0;
+  for (int c = 0; c < 8; ++c) {
+    const long long i = static_cast<long long>(f.x()) + (c & 1), j = static_cast<long long>(f.y()) + ((c >> 1) & 1),
+                    k = static_cast<long long>(f.z()) + ((c >> 2) & 1);
+    const std::uint64_t h = splitmix64(seed ^ splitmix64(static_cast<std::uint64_t>(i) * 73856093ULL ^ splitmix64(static_cast<std::uint64_t>(j) * 19349663ULL ^
+                                                                                                 static_cast<std::uint64_t>(k) * 83492791ULL)));
+    const double v = static_cast<double>(h >> 11) / 4503599627370496.0 - 1;  // [-1, 1)
+    out += v * ((c & 1) ? w.x() : 1 - w.x()) * (((c >> 1) & 1) ? w.y() : 1 - w.y()) * (((c >> 2) & 1) ? w.z() : 1 - w.z());
+  }
+  return out;
+}
+
+}  // namespace
+
+double ThoraxModel::lung_vessel(const Vec3& x) const {
+  if (p_.lung_vessel_hu <= 0) return 0;
+  // Where two independent smooth fields both vanish: curves, thickened into tubes a few mm wide.
+  const Vec3 q = x / p_.lung_vessel_spacing;
+  const double a = value_noise(q, splitmix64(p_.seed * 2 + 101)), b = value_noise(q + Vec3(0.37, 0.61, 0.19), splitmix64(p_.seed * 2 + 202));
+  return std::max(0.0, 1 - std::sqrt(a * a + b * b) / 0.25);
+}
+
 double ThoraxModel::hu_at(const Vec3& x) const {
   // CT numbers (no contrast), ANATOMY.md: cortical bone +700..+1400, trabecular +150..+250,
   // cartilage +80..+130, muscle ~+50, fat -50..-100, blood +30..+65, lung -780..-820 (denser
@@ -547,7 +577,7 @@ double ThoraxModel::hu_at(const Vec3& x) const {
   }
   if (ts::is_lung(l)) {
     const Ellipse e = chest_at(x.z());
-    return -810 + 25 * std::clamp((x.y() - e.y_c) / e.B, -1.0, 1.0);
+    return -810 + 25 * std::clamp((x.y() - e.y_c) / e.B, -1.0, 1.0) + p_.lung_vessel_hu * lung_vessel(x);
   }
   switch (l) {
     case ts::kCostalCartilages: return 110;

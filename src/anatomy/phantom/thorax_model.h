@@ -56,6 +56,8 @@ class ThoraxModel {
   double body_depth(const Vec3& x) const;
   // CT number at a point.
   double hu_at(const Vec3& x) const;
+  // The lung vessels' share at reference point x, 0..1 (PhantomParams::lung_vessel_hu).
+  double lung_vessel(const Vec3& x) const;
   // Inside the abdominal compartment (below the upper diaphragm surface, inside the wall).
   bool in_abdomen(const Vec3& x) const;
 

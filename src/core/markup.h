@@ -1,0 +1,22 @@
+#pragma once
+// Escaping text for XML and HTML (FEBio decks, the report).
+#include <string>
+
+namespace pneuma {
+
+inline std::string escape_markup(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace pneuma

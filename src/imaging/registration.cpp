@@ -1,0 +1,35 @@
+#include "imaging/registration.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/gaussian_blur.h"
+
+namespace pneuma::imaging {
+
+DisplacementField register_demons(const Volume<float>& fixed, const Volume<float>& moving, const DemonsSettings& settings,
+                                  DemonsReport* report, const std::function<void(unsigned, unsigned, double)>& progress) {
+  const Grid& g = fixed.grid;
+  if (!(g == moving.grid))
+    throw InputError(fmt::format("registration: the phases are on different grids ({}x{}x{} and {}x{}x{} voxels, or other spacing or origin)",
+                                 g.size[0], g.size[1], g.size[2], moving.grid.size[0], moving.grid.size[1], moving.grid.size[2]));
+  detail::RawGrid raw;
+  for (int a = 0; a < 3; ++a) {
+    raw.size[static_cast<std::size_t>(a)] = g.size[static_cast<std::size_t>(a)];
+    raw.spacing[static_cast<std::size_t>(a)] = g.spacing[a];
+    raw.origin[static_cast<std::size_t>(a)] = g.origin[a];
+  }
+  // Image noise exerts forces of its own in flat tissue; smoothing both images first damps them.
+  const auto smoothed = [&](const Volume<float>& v) {
+    if (settings.image_sigma_mm <= 0) return v;
+    Volume<float> out = v;
+    gaussian_blur(out, settings.image_sigma_mm);
+    return out;
+  };
+  const std::vector<float> d = detail::demons_register_raw(raw, smoothed(fixed).data, smoothed(moving).data, settings, report, progress);
+  DisplacementField field(g, Vec3f::Zero());
+  for (std::size_t i = 0; i < field.data.size(); ++i) field.data[i] = Vec3f(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+  return field;
+}
+
+}  // namespace pneuma::imaging

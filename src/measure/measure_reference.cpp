@@ -1,0 +1,96 @@
+#include "measure/measure_reference.h"
+
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "anatomy/label_schema.h"
+#include "core/error.h"
+#include "measure/diaphragm_line.h"
+#include "measure/tissue_lookup.h"
+
+namespace pneuma::measure {
+
+namespace {
+
+std::optional<Eigen::Vector3d> position(const nlohmann::json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_object() || !j[key].contains("position")) return std::nullopt;
+  const auto& p = j[key]["position"];
+  if (!p.is_array() || p.size() != 3) return std::nullopt;
+  return Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+}
+
+}  // namespace
+
+MeasureReference reference_from_model(const meshing::TetMesh& model, const nlohmann::json& lm) {
+  MeasureReference ref;
+  const std::size_t n = model.points.size();
+  if (lm.contains("ribs") && lm["ribs"].is_array())
+    for (const auto& r : lm["ribs"]) {
+      MeasureReference::Rib rib;
+      rib.side = r.value("side", std::string()) == "left" ? 1 : -1;
+      rib.index = r.value("index", 0);
+      if (!r.contains("nodes") || !r["nodes"].is_array()) continue;
+      for (const auto& id : r["nodes"]) {
+        const auto node = id.get<long long>();
+        if (node < 0 || static_cast<std::size_t>(node) >= n)
+          throw InputError(fmt::format("landmarks.json: rib {} {}: node {} is not in model.vtu ({} nodes)", rib.side > 0 ? "left" : "right", rib.index, node, n));
+        rib.points.push_back(model.points[static_cast<std::size_t>(node)]);
+      }
+      if (rib.points.size() >= 3) ref.ribs.push_back(std::move(rib));
+    }
+  if (ref.ribs.empty()) ref.notes.push_back("no rib node sets in landmarks.json: no rib angles");
+  const nlohmann::json d = lm.value("diaphragm", nlohmann::json::object());
+  std::vector<char> keep(model.tets.size());
+  bool any = false;
+  for (std::size_t t = 0; t < model.tets.size(); ++t) any |= (keep[t] = schema::is_diaphragm(static_cast<std::uint8_t>(model.tet_label[t]))) != 0;
+  const char* names[3] = {"L1", "L2", "L3"};
+  for (int l = 0; l < 3; ++l) {
+    if (!d.contains("lines") || !d["lines"].contains(names[l])) {
+      ref.notes.push_back(fmt::format("landmarks.json has no line {}", names[l]));
+      continue;
+    }
+    const auto& line = d["lines"][names[l]];
+    if (!any) {
+      ref.notes.push_back("model.vtu has no diaphragm: no D along L1-L3");
+      break;
+    }
+    ref.line_top[static_cast<std::size_t>(l)] = top_on_vertical_line(model.points, model.tets, keep, line["x"].get<double>(), line["y"].get<double>());
+    if (!ref.line_top[static_cast<std::size_t>(l)]) ref.notes.push_back(fmt::format("line {} misses the diaphragm", names[l]));
+  }
+  ref.dome_apex = position(d, "right_dome_apex");
+  if (!ref.dome_apex) ref.notes.push_back("landmarks.json has no right dome apex: no MTDDCD");
+  if (lm.contains("point_a") && lm["point_a"].contains("position")) {
+    const auto& p = lm["point_a"]["position"];
+    ref.sternum = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  } else {
+    ref.notes.push_back("landmarks.json has no point_a: no sternum displacement");
+  }
+  return ref;
+}
+
+std::vector<MeasureReference::Rib> rib_voxel_points(const LabelVolume& tissue, const Grid& g, std::size_t min_points) {
+  std::map<std::uint8_t, MeasureReference::Rib> by_id;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const Eigen::Vector3d p = g.point(i, j, k);
+        const auto found = tissue_at(tissue, p);
+        if (!found || !schema::is_rib(*found)) continue;
+        const std::uint8_t id = *found;
+        auto& rib = by_id[id];
+        if (rib.points.empty()) {
+          const auto info = schema::describe(id);
+          rib.side = info->side;
+          rib.index = info->index;
+        }
+        rib.points.push_back(p);
+      }
+  std::vector<MeasureReference::Rib> out;
+  for (auto& [id, rib] : by_id)
+    if (rib.points.size() >= min_points) out.push_back(std::move(rib));
+  return out;
+}
+
+}  // namespace pneuma::measure

@@ -1,0 +1,67 @@
+#pragma once
+// The motion metrics of DESIGN.md ("Measurement definitions"), from any motion that can say
+// how far given reference points moved: a simulation's nodal displacement, a registered
+// 4D-CT's displacement field, a phantom's ground-truth field. One set of definitions for all.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "measure/rib_rotation.h"
+
+namespace pneuma::measure {
+
+// What is measured, in the reference state (end-expiration; LPS, mm).
+struct MeasureReference {
+  struct Rib {
+    int side = 0;  // -1 right, +1 left
+    int index = 0;
+    std::vector<Eigen::Vector3d> points;  // bone nodes or voxel centres
+  };
+  std::vector<Rib> ribs;
+  std::array<std::optional<Eigen::Vector3d>, 3> line_top;  // L1, L2, L3 on the upper diaphragm surface
+  std::optional<Eigen::Vector3d> dome_apex;                // apex of the right dome (MTDDCD)
+  std::optional<Eigen::Vector3d> sternum;                  // mid-sternum, point a
+  std::vector<std::string> notes;                          // what could not be found, and why
+
+  // Every point above in one list (ribs in order, then L1-L3, apex, sternum; missing ones
+  // skipped): the list a motion is asked to displace.
+  std::vector<Eigen::Vector3d> all_points() const;
+};
+
+struct FrameMetrics {
+  double time_s = 0;
+  std::string name;
+  struct Rib {
+    int side = 0, index = 0;
+    std::size_t points_used = 0;
+    std::optional<RibRotation> rotation;
+  };
+  std::vector<Rib> ribs;
+  std::array<std::optional<double>, 3> D_mm;  // craniocaudal displacement along L1-L3, positive caudal
+  std::optional<double> mtddcd_mm;            // positive caudal
+  std::optional<Eigen::Vector3d> sternum_displacement_mm;
+  std::optional<double> sternum_ventral_mm;
+  std::optional<double> lung_volume_change_ml;
+  std::optional<double> air_in_ml, alveolar_pressure_cmH2O, pleural_pressure_cmH2O;  // from a simulation's probes
+};
+
+// `displacement[i]` moves reference.all_points()[i]; nullopt where the motion does not reach
+// (a tissue left out of a solve, a point outside the field). A rib is measured when at least
+// half of its points and three of them are reached.
+FrameMetrics measure_frame(const MeasureReference& reference, const std::vector<std::optional<Eigen::Vector3d>>& displacement);
+
+// metrics.json's "frames" and its per-quantity summary at the frame of peak inspiration (the
+// largest MTDDCD, else the largest lung volume change, else the last frame).
+nlohmann::json frames_json(const std::vector<FrameMetrics>& frames);
+std::size_t peak_frame(const std::vector<FrameMetrics>& frames);
+nlohmann::json peak_summary_json(const std::vector<FrameMetrics>& frames);
+
+// CSV tables: one row per frame and rib (ribs.csv), one row per frame (timeline.csv).
+std::string ribs_csv(const std::vector<FrameMetrics>& frames);
+std::string timeline_csv(const std::vector<FrameMetrics>& frames);
+
+}  // namespace pneuma::measure

@@ -1,0 +1,350 @@
+// pneuma-report: see stages/report/spec.cpp and docs/report.md.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "catalog.h"
+#include "core/atomic_output.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "io/json_file.h"
+#include "io/stage_cli.h"
+#include "render/line_chart.h"
+#include "report/html.h"
+#include "report/validation_targets.h"
+#include "validation_targets_yaml.h"
+#include "core/version.h"
+
+namespace fs = std::filesystem;
+using namespace pneuma;
+using report::escape;
+
+namespace {
+
+std::string read_bytes(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::optional<double> num(const nlohmann::json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  return j[key].get<double>();
+}
+
+std::string fmt_value(const std::optional<double>& v, int digits = 2) { return v ? fmt::format("{:.{}f}", *v, digits) : "—"; }
+
+std::string band(const report::Target& t) {
+  const std::string u = t.unit.empty() ? "" : " " + t.unit;
+  if (t.low && t.high) return fmt::format("{:g} to {:g}{}", *t.low, *t.high, u);
+  if (t.low) return fmt::format("≥ {:g}{}", *t.low, u);
+  return fmt::format("≤ {:g}{}", *t.high, u);
+}
+
+// Charts go to a scratch folder beside the report and come back as inline PNGs.
+class Charts {
+ public:
+  explicit Charts(fs::path dir) : dir_(std::move(dir)) { fs::create_directories(dir_); }
+  ~Charts() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string draw(const render::LineChart& chart, const std::string& alt) {
+    const fs::path png = dir_ / fmt::format("chart_{}.png", count_++);
+    render::render_line_chart(chart, png);
+    return "<figure>" + report::inline_png(read_bytes(png), alt, chart.width) + "</figure>";
+  }
+
+ private:
+  fs::path dir_;
+  int count_ = 0;
+};
+
+// A frame series of one motion: (time, value) where the value exists.
+render::ChartSeries series(const nlohmann::json& m, const std::string& name, int colour, const std::function<std::optional<double>(const nlohmann::json&)>& value) {
+  render::ChartSeries s{.name = name, .x = {}, .y = {}, .dashed = false, .colour = colour};
+  for (const auto& f : m.value("frames", nlohmann::json::array()))
+    if (const auto v = value(f)) s.x.push_back(f["time_s"].get<double>()), s.y.push_back(*v);
+  return s;
+}
+
+render::ChartSeries level(const std::string& name, double y, double x0, double x1) {
+  return {.name = name, .x = {x0, x1}, .y = {y, y}, .dashed = true, .colour = 7};
+}
+
+std::pair<double, double> time_span(const std::vector<nlohmann::json>& metrics) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto& m : metrics)
+    for (const auto& f : m.value("frames", nlohmann::json::array())) lo = std::min(lo, f["time_s"].get<double>()), hi = std::max(hi, f["time_s"].get<double>());
+  if (lo > hi) return {0, 1};
+  return {lo, hi};
+}
+
+std::optional<double> rib_value(const nlohmann::json& frame, const std::string& side, int index, const char* key) {
+  for (const auto& r : frame.value("ribs", nlohmann::json::array()))
+    if (r.value("side", std::string()) == side && r.value("index", 0) == index) return num(r, key);
+  return std::nullopt;
+}
+
+std::optional<double> rib_mean_sides(const nlohmann::json& frame, int index, const char* key) {
+  const auto a = rib_value(frame, "right", index, key), b = rib_value(frame, "left", index, key);
+  if (a && b) return (*a + *b) / 2;
+  return a ? a : b;
+}
+
+bool any_frames(const std::vector<nlohmann::json>& metrics, const std::function<bool(const nlohmann::json&)>& has) {
+  for (const auto& m : metrics)
+    for (const auto& f : m.value("frames", nlohmann::json::array()))
+      if (has(f)) return true;
+  return false;
+}
+
+void run(StageContext& ctx) {
+  std::vector<nlohmann::json> metrics;
+  std::vector<std::string> names;
+  for (const auto& f : ctx.inputs("metrics")) {
+    nlohmann::json m = io::read_json_file(f);
+    if (!m.contains("pneuma_metrics")) throw InputError(f.string() + ": not a metrics.json of pneuma-measure (no 'pneuma_metrics')");
+    std::string name = m.value("name", f.parent_path().filename().string());
+    if (std::find(names.begin(), names.end(), name) != names.end()) name += " (" + f.parent_path().filename().string() + ")";
+    m["name"] = name;
+    names.push_back(name);
+    metrics.push_back(std::move(m));
+  }
+  const YamlDocument targets_doc = ctx.has_input("targets") ? YamlDocument::load_file(ctx.input("targets"))
+                                                            : YamlDocument::load_string(kValidationTargetsYaml, "(config/validation_targets.yaml)");
+  const auto targets = report::read_targets(targets_doc);
+  std::vector<std::pair<std::string, nlohmann::json>> registrations;
+  if (ctx.has_input("registration"))
+    for (const auto& f : ctx.inputs("registration")) registrations.emplace_back(f.parent_path().filename().string(), io::read_json_file(f));
+
+  const fs::path out_html = ctx.output("report");
+  Charts charts(out_html.parent_path() / (out_html.filename().string() + ".charts"));
+  const std::string title = ctx.params()["title"].get<std::string>();
+  std::string body = "<h1>" + escape(title) + "</h1>\n";
+  body += fmt::format("<p class=\"note\">Pneuma {}. Definitions of every quantity: DESIGN.md, \"Measurement definitions\" (docs/measure.md). "
+                      "Targets and their sources: {}.</p>\n",
+                      escape(kPneumaVersion), escape(ctx.has_input("targets") ? ctx.input("targets").filename().string() : "config/validation_targets.yaml"));
+
+  // The motions.
+  {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& m : metrics) {
+      const auto& peak = m.value("peak", nlohmann::json());
+      std::string notes;
+      for (const auto& n : m.value("notes", nlohmann::json::array())) notes += escape(n.get<std::string>()) + "<br>";
+      rows.push_back({escape(m["name"].get<std::string>()), escape(m.value("source", std::string())), std::to_string(m.value("frames", nlohmann::json::array()).size()),
+                      peak.is_object() ? fmt::format("{:g} s", peak["time_s"].get<double>()) : "—", notes});
+    }
+    body += "<h2>Motions compared</h2>\n" + report::table({"motion", "kind", "frames", "peak inspiration", "notes"}, rows);
+  }
+
+  // Checks against the targets: one row a target, one column a motion.
+  nlohmann::json checks_json = nlohmann::json::array();
+  {
+    std::vector<std::string> header = {"quantity", "target", "source"};
+    for (const auto& n : names) header.push_back(escape(n));
+    if (!registrations.empty()) header.push_back("registration");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& t : targets) {
+      std::vector<report::Check> checks;
+      for (const auto& m : metrics) checks.push_back(report::check_metrics(t, m));
+      if (!registrations.empty()) {
+        if (t.metric == "registration_error_mm")
+          checks.push_back(report::check_registration(t, registrations.front().second, "registration (" + registrations.front().first + ")"));
+        else
+          checks.push_back(report::Check{.target_id = t.id, .motion = "registration", .value = {}, .detail = {}, .within = {}});
+      }
+      bool any = false;
+      for (const auto& c : checks) any |= c.value.has_value();
+      if (!any) continue;  // no motion here has this quantity (e.g. pressures without a lung solve)
+      std::vector<std::string> row = {escape(t.quantity), escape(band(t)) + (t.band_note.empty() ? "" : "<br><span class=\"note\">" + escape(t.band_note) + "</span>"),
+                                      escape(t.source)};
+      for (const auto& c : checks) {
+        const std::string mark = !c.within ? "" : (*c.within ? "within" : "outside");
+        std::string cell = c.value ? "<span class=\"" + mark + "\">" + fmt_value(c.value) + " " + (*c.within ? "&#10003;" : "&#10007;") + "</span>" : "—";
+        if (!c.detail.empty() && c.value) cell += "<br><span class=\"note\">" + escape(c.detail) + "</span>";
+        row.push_back(cell);
+        if (c.value)
+          checks_json.push_back({{"target", t.id}, {"quantity", t.quantity}, {"motion", c.motion}, {"value", *c.value}, {"detail", c.detail},
+                                 {"low", t.low ? nlohmann::json(*t.low) : nlohmann::json(nullptr)}, {"high", t.high ? nlohmann::json(*t.high) : nlohmann::json(nullptr)},
+                                 {"unit", t.unit}, {"source", t.source}, {"mark", mark}});
+      }
+      rows.push_back(row);
+    }
+    body += "<h2>Against the literature</h2>\n<p class=\"note\">Values at each motion's peak inspiration: &#10003; within the target band, &#10007; outside it, — not "
+            "measured by that motion. A band is the literature's range, or Pneuma's reading of a single value where its note says so.</p>\n" +
+            report::table(header, rows);
+  }
+
+  // Rib angles.
+  if (any_frames(metrics, [](const nlohmann::json& f) { return f.contains("ribs") && !f["ribs"].empty(); })) {
+    std::vector<std::size_t> with_ribs;
+    for (std::size_t k = 0; k < metrics.size(); ++k)
+      if (metrics[k].value("peak", nlohmann::json()).is_object() && !metrics[k]["peak"].value("ribs", nlohmann::json::array()).empty()) with_ribs.push_back(k);
+    std::vector<std::string> header = {"rib", "side"};
+    for (std::size_t k : with_ribs) header.push_back(escape(names[k]) + " θ"), header.push_back(escape(names[k]) + " ω");
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 2; i <= 9; ++i)
+      for (const char* side : {"right", "left"}) {
+        std::vector<std::string> row = {std::to_string(i), side};
+        for (std::size_t k : with_ribs) {
+          const auto& peak = metrics[k]["peak"];
+          row.push_back(fmt_value(rib_value(peak, side, i, "theta_deg")));
+          row.push_back(fmt_value(rib_value(peak, side, i, "omega_deg")));
+        }
+        rows.push_back(row);
+      }
+    body += "<h2>Rib rotation at peak inspiration</h2>\n<p class=\"note\">θ bucket-handle (about the dorsal–ventral axis, positive when the lateral part rises), "
+            "ω pump-handle (about the left–right axis, positive when the ventral end rises), degrees; from the best-fit rigid motion of each rib.</p>\n";
+    body += report::table(header, rows);
+    std::string figs = "<div class=\"figures\">";
+    for (const auto& [key, label] : std::vector<std::pair<const char*, const char*>>{{"theta_deg", "bucket-handle θ (deg)"}, {"omega_deg", "pump-handle ω (deg)"}, {"rotation_deg", "whole rotation (deg)"}}) {
+      render::LineChart c{.title = label, .x_label = "rib (mean of both sides)", .y_label = "deg", .series = {}, .width = 540, .height = 380, .integer_x = true, .bars = true};
+      for (std::size_t k = 0; k < metrics.size(); ++k) {
+        render::ChartSeries s{.name = names[k], .x = {}, .y = {}, .dashed = false, .colour = static_cast<int>(k)};
+        const auto& peak = metrics[k].value("peak", nlohmann::json());
+        for (int i = 2; i <= 9; ++i)
+          if (const auto v = peak.is_object() ? rib_mean_sides(peak, i, key) : std::nullopt) s.x.push_back(i), s.y.push_back(*v);
+        if (!s.x.empty()) c.series.push_back(s);
+      }
+      if (std::string(key) == "rotation_deg") {
+        for (const auto& t : targets)
+          if (t.metric == "rib_rotation_deg") {
+            if (t.low) c.series.push_back(level(fmt::format("target {:g} deg", *t.low), *t.low, 1.6, 9.4));
+            if (t.high) c.series.push_back(level(fmt::format("target {:g} deg", *t.high), *t.high, 1.6, 9.4));
+          }
+      }
+      if (!c.series.empty()) figs += charts.draw(c, label);
+    }
+    body += figs + "</div>\n";
+  }
+
+  // Diaphragm.
+  const auto [t0, t1] = time_span(metrics);
+  if (any_frames(metrics, [](const nlohmann::json& f) { return f.contains("mtddcd_mm") && f["mtddcd_mm"].is_number(); })) {
+    body += "<h2>Diaphragm</h2>\n<p class=\"note\">D: craniocaudal displacement (positive caudal) of the upper diaphragm surface on L1 (through the right dome apex, "
+            "in the sagittal plane Z), L2 (ventral) and L3 (dorsal); MTDDCD at the apex; sternum: ventral displacement of the mid-sternum.</p>\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& m : metrics) {
+      const auto& p = m.value("peak", nlohmann::json());
+      if (!p.is_object()) continue;
+      const auto& D = p.value("D_mm", nlohmann::json()), & R = p.value("D_over_D1", nlohmann::json());
+      rows.push_back({escape(m["name"].get<std::string>()), fmt_value(num(D, "L1")), fmt_value(num(D, "L2")), fmt_value(num(D, "L3")), fmt_value(num(R, "L2")),
+                      fmt_value(num(R, "L3")), fmt_value(num(p, "mtddcd_mm")), fmt_value(num(p, "sternum_ventral_mm")), fmt_value(num(p, "mtddcd_over_sternum_ventral"), 1)});
+    }
+    body += report::table({"motion", "D L1 (mm)", "D L2", "D L3", "D/D1 L2", "D/D1 L3", "MTDDCD (mm)", "sternum ventral (mm)", "MTDDCD / sternum"}, rows);
+    render::LineChart ratio{.title = "D/D1 over the breath", .x_label = "time (s)", .y_label = "D / D1", .series = {}, .width = 540, .height = 380, .integer_x = false, .bars = false};
+    render::LineChart dome{.title = "Dome descent (MTDDCD)", .x_label = "time (s)", .y_label = "mm, caudal", .series = {}, .width = 540, .height = 380, .integer_x = false, .bars = false};
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      for (const char* line : {"L2", "L3"}) {
+        auto s = series(metrics[k], names[k] + " " + line, static_cast<int>(k), [&](const nlohmann::json& f) { return num(f.value("D_over_D1", nlohmann::json()), line); });
+        s.dashed = std::string(line) == "L2";
+        if (!s.x.empty()) ratio.series.push_back(s);
+      }
+      auto s = series(metrics[k], names[k], static_cast<int>(k), [](const nlohmann::json& f) { return num(f, "mtddcd_mm"); });
+      if (!s.x.empty()) dome.series.push_back(s);
+    }
+    std::string figs = "<div class=\"figures\">";
+    if (!ratio.series.empty()) figs += charts.draw(ratio, "D/D1 over time");
+    if (!dome.series.empty()) figs += charts.draw(dome, "MTDDCD over time");
+    body += figs + "</div>\n<p class=\"note\">D/D1: L2 (ventral) dashed, L3 (dorsal) solid; the first frame (no motion) has no ratio.</p>\n";
+  }
+
+  // Lungs.
+  if (any_frames(metrics, [](const nlohmann::json& f) { return f.contains("lung_volume_change_ml") && f["lung_volume_change_ml"].is_number(); })) {
+    body += "<h2>Lungs</h2>\n";
+    render::LineChart vol{.title = "Lung volume change", .x_label = "time (s)", .y_label = "mL", .series = {}, .width = 540, .height = 380, .integer_x = false, .bars = false};
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      auto s = series(metrics[k], names[k], static_cast<int>(k), [](const nlohmann::json& f) { return num(f, "lung_volume_change_ml"); });
+      if (!s.x.empty()) vol.series.push_back(s);
+      auto air = series(metrics[k], names[k] + ", air in", static_cast<int>(k), [](const nlohmann::json& f) { return num(f, "air_in_ml"); });
+      air.dashed = true;
+      if (!air.x.empty()) vol.series.push_back(air);
+    }
+    for (const auto& t : targets)
+      if (t.metric == "lung_volume_change_ml") {
+        if (t.low) vol.series.push_back(level(fmt::format("tidal volume {:g} mL", *t.low), *t.low, t0, t1));
+        if (t.high) vol.series.push_back(level(fmt::format("tidal volume {:g} mL", *t.high), *t.high, t0, t1));
+      }
+    std::string figs = "<div class=\"figures\">" + charts.draw(vol, "lung volume change over time");
+    if (any_frames(metrics, [](const nlohmann::json& f) { return num(f, "pleural_pressure_cmH2O").has_value(); })) {
+      render::LineChart pr{.title = "Alveolar and pleural pressure", .x_label = "time (s)", .y_label = "cmH2O", .series = {}, .width = 540, .height = 380, .integer_x = false, .bars = false};
+      for (std::size_t k = 0; k < metrics.size(); ++k) {
+        auto a = series(metrics[k], names[k] + " alveolar", static_cast<int>(k), [](const nlohmann::json& f) { return num(f, "alveolar_pressure_cmH2O"); });
+        if (!a.x.empty()) pr.series.push_back(a);
+        auto p = series(metrics[k], names[k] + " pleural", static_cast<int>(k) + 1, [](const nlohmann::json& f) { return num(f, "pleural_pressure_cmH2O"); });
+        if (!p.x.empty()) pr.series.push_back(p);
+      }
+      for (const auto& t : targets)
+        if (t.metric == "pleural_pressure_cmH2O" || t.metric == "alveolar_pressure_min_cmH2O")
+          for (const auto& b : {t.low, t.high})
+            if (b) pr.series.push_back(level(fmt::format("{} {:g}", t.metric == "pleural_pressure_cmH2O" ? "pleural" : "alveolar", *b), *b, t0, t1));
+      figs += charts.draw(pr, "pressures over time");
+    }
+    body += figs + "</div>\n<p class=\"note\">The lungs with their pleural layer: element volumes of a simulation, the Jacobian of a field. Dashed: the air that crossed a simulation's airway boundary, and the target band.</p>\n";
+  }
+
+  // Registration.
+  for (const auto& [name, r] : registrations) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& ph : r.value("phases", nlohmann::json::array())) {
+      if (!ph.contains("error_lungs")) continue;
+      const auto& l = ph["error_lungs"], & w = ph["error_chest_wall"];
+      std::string parts;
+      if (ph.contains("error_chest_wall_parts"))
+        for (const auto& [part, e] : ph["error_chest_wall_parts"].items()) parts += fmt::format("{} {:.2f}; ", part, e["mean_mm"].get<double>());
+      rows.push_back({fmt::format("{:02d}", ph["phase"].get<int>()), fmt::format("{:.2f} / {:.2f}", l["mean_mm"].get<double>(), l["p95_mm"].get<double>()),
+                      fmt::format("{:.2f}", l["mean_true_displacement_mm"].get<double>()), fmt::format("{:.2f} / {:.2f}", w["mean_mm"].get<double>(), w["p95_mm"].get<double>()),
+                      fmt::format("{:.2f}", w["mean_true_displacement_mm"].get<double>()), escape(parts), fmt_value(num(ph, "seconds"), 1)});
+    }
+    if (rows.empty()) continue;
+    body += "<h2>Registration against the ground truth (" + escape(name) + ")</h2>\n<p class=\"note\">" + escape(r.value("method", std::string())) +
+            ". Error |u − u<sub>true</sub>| in mm: mean / 95th percentile, beside the mean true motion.</p>\n";
+    body += report::table({"phase", "lungs: error", "lungs: motion", "chest wall: error", "chest wall: motion", "chest wall parts (mean error)", "s"}, rows);
+  }
+
+  // Landmark pairs.
+  for (const auto& m : metrics) {
+    if (!m.contains("landmarks")) continue;
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& p : m["landmarks"]["pairs"])
+      rows.push_back({escape(p.value("file", std::string())), std::to_string(p["all"]["count"].get<int>()), fmt::format("{:.2f}", p["all"]["mean_mm"].get<double>()),
+                      fmt::format("{:.2f}", p["all"]["sd_mm"].get<double>()), fmt::format("{:.2f}", p["all"]["max_mm"].get<double>()),
+                      fmt::format("{:.2f}", p["apical_third"]["mean_mm"].get<double>()), fmt::format("{:.2f}", p["basal_third"]["mean_mm"].get<double>())});
+    body += "<h2>Landmark displacement (" + escape(m["name"].get<std::string>()) + ")</h2>\n" +
+            report::table({"moved phase", "pairs", "mean (mm)", "SD", "max", "apical third mean", "basal third mean"}, rows);
+  }
+
+  // Pictures.
+  if (ctx.has_input("pictures")) {
+    body += "<h2>Geometry</h2>\n<div class=\"figures\">";
+    for (const auto& dir : ctx.inputs("pictures")) {
+      std::vector<fs::path> pngs;
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".png") pngs.push_back(e.path());
+      std::sort(pngs.begin(), pngs.end());
+      for (const auto& png : pngs)
+        body += "<figure>" + report::inline_png(read_bytes(png), png.filename().string(), 520) + "<figcaption>" +
+                escape(dir.parent_path().filename().string() + "/" + dir.filename().string() + "/" + png.filename().string()) + "</figcaption></figure>";
+    }
+    body += "</div>\n";
+  }
+
+  write_file_atomic(out_html, report::page(title, body));
+  if (ctx.has_output("summary")) {
+    nlohmann::json summary{{"title", title}, {"pneuma_version", kPneumaVersion}, {"motions", names}, {"checks", checks_json}};
+    write_file_atomic(ctx.output("summary"), summary.dump(1) + "\n");
+  }
+  int within = 0, outside = 0, missing = 0;
+  for (const auto& c : checks_json) (c["mark"] == "within" ? within : c["mark"] == "outside" ? outside : missing)++;
+  log::info("{} checks: {} within, {} outside, {} not measured", checks_json.size(), within, outside, missing);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return run_stage(report_stage_spec(), argc, argv, run); }

@@ -1,0 +1,111 @@
+// pneuma-report from fixture metrics: every section present, each check marked against its
+// band, charts and pictures inline (one self-contained file), report.json; bad input refused.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using pneuma::test::ProcessResult;
+using pneuma::test::TempDir;
+
+namespace {
+
+ProcessResult run(const TempDir& dir, std::vector<std::string> args) { return pneuma::test::run_bin("pneuma-report", std::move(args), dir.path()); }
+
+// A breathing simulation's metrics: three frames, ribs 2-9, diaphragm, lungs and pressures.
+nlohmann::json simulation_metrics() {
+  nlohmann::json frames = nlohmann::json::array();
+  for (int f = 0; f < 3; ++f) {
+    const double s = f / 2.0;
+    nlohmann::json ribs = nlohmann::json::array();
+    for (const char* side : {"right", "left"})
+      for (int i = 2; i <= 9; ++i)
+        ribs.push_back({{"side", side}, {"index", i}, {"points", 100}, {"theta_deg", s * (2.2 - 0.05 * i)}, {"omega_deg", s * (1.5 - 0.05 * i)},
+                        {"rotation_deg", s * (2.6 - 0.06 * i)}, {"fit_rms_mm", 0.01}});
+    frames.push_back({{"time_s", 1.0 * f}, {"name", "step"}, {"ribs", ribs}, {"D_mm", {{"L1", 14 * s}, {"L2", 12 * s}, {"L3", 16 * s}}},
+                      {"D_over_D1", f ? nlohmann::json{{"L1", 1.0}, {"L2", 12.0 / 14}, {"L3", 16.0 / 14}} : nlohmann::json{{"L1", nullptr}, {"L2", nullptr}, {"L3", nullptr}}},
+                      {"mtddcd_mm", 14 * s}, {"sternum_ventral_mm", 1.2 * s}, {"mtddcd_over_sternum_ventral", f ? nlohmann::json(14.0 / 1.2) : nlohmann::json(nullptr)},
+                      {"lung_volume_change_ml", 520 * s}, {"air_in_ml", 519 * s}, {"alveolar_pressure_cmH2O", f == 1 ? -1.1 : 0.0},
+                      {"pleural_pressure_cmH2O", -5 - 2.6 * s}});
+  }
+  nlohmann::json peak = frames[2];
+  peak["frame"] = 2;
+  return {{"pneuma_metrics", 1}, {"name", "simulation"}, {"source", "simulation"}, {"frames", frames}, {"peak", peak}, {"notes", nlohmann::json::array()}};
+}
+
+TEST(ReportStage, BuildsEverySectionAndMarksEachCheck) {
+  TempDir d;
+  fs::create_directories(d / "sim");
+  pneuma::test::write_text(d / "sim" / "metrics.json", simulation_metrics().dump());
+  pneuma::test::write_text(d / "pairs.json", nlohmann::json{{"pneuma_metrics", 1}, {"name", "DIR-Lab case 1"}, {"source", "landmarks"}, {"frames", nlohmann::json::array()},
+                                                     {"peak", nullptr},
+                                                     {"landmarks", {{"pairs", {{{"file", "case1_300_T50_xyz.txt"},
+                                                                                {"all", {{"count", 300}, {"mean_mm", 3.89}, {"sd_mm", 2.78}, {"max_mm", 10.9}}},
+                                                                                {"apical_third", {{"mean_mm", 1.8}}}, {"basal_third", {{"mean_mm", 7.0}}}}}}}}}
+                                                     .dump());
+  fs::create_directories(d / "reg");
+  pneuma::test::write_text(d / "reg" / "registration_report.json",
+                           nlohmann::json{{"method", "demons"}, {"phases", {{{"phase", 5}, {"seconds", 20.0},
+                                                                             {"error_lungs", {{"mean_mm", 1.1}, {"p95_mm", 2.5}, {"mean_true_displacement_mm", 5.5}}},
+                                                                             {"error_chest_wall", {{"mean_mm", 1.6}, {"p95_mm", 3.0}, {"mean_true_displacement_mm", 5.8}}}}}}}
+                               .dump());
+  ProcessResult r = run(d, {"--metrics", "sim/metrics.json", "--metrics", "pairs.json", "--registration", "reg/registration_report.json", "--report", "report.html",
+                            "--summary", "report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string html = pneuma::test::read_text(d / "report.html");
+  for (const char* section : {"Motions compared", "Against the literature", "Rib rotation at peak inspiration", "Diaphragm", "Lungs",
+                              "Registration against the ground truth", "Landmark displacement"})
+    EXPECT_NE(html.find(section), std::string::npos) << section;
+  // Charts inline (bucket, pump, whole rotation, D/D1, dome, volume, pressures), nothing linked.
+  std::size_t images = 0;
+  for (std::size_t at = html.find("data:image/png;base64,"); at != std::string::npos; at = html.find("data:image/png;base64,", at + 1)) ++images;
+  EXPECT_EQ(images, 7u);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"file"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "report.html.charts")) << "the chart scratch folder is removed";
+  // Each check against its band.
+  const auto summary = nlohmann::json::parse(pneuma::test::read_text(d / "report.json"));
+  std::map<std::string, std::string> mark;
+  for (const auto& c : summary["checks"]) mark[c["target"].get<std::string>() + "/" + c["motion"].get<std::string>()] = c["mark"];
+  EXPECT_EQ(mark["dome_excursion/simulation"], "within");                  // 14 mm in 10-21
+  EXPECT_EQ(mark["dome_over_sternum/simulation"], "within");               // 11.7 in 8-16
+  EXPECT_EQ(mark["tidal_volume/simulation"], "within");                    // 520 mL
+  EXPECT_EQ(mark["pleural_pressure_end_inspiration/simulation"], "within");  // -7.6
+  EXPECT_EQ(mark["alveolar_pressure_inspiration/simulation"], "within");   // -1.1
+  EXPECT_EQ(mark["rib_rotation_quiet/simulation"], "within");              // 2.27 mean
+  EXPECT_EQ(mark["rib_rotation_gradient/simulation"], "within");
+  EXPECT_EQ(mark["dorsal_descends_more/simulation"], "within");
+  EXPECT_EQ(mark["landmark_motion_dirlab/DIR-Lab case 1"], "within");
+  EXPECT_EQ(mark["registration_accuracy/registration (reg)"], "outside");  // 1.6 mm > 1.5
+  EXPECT_EQ(summary["checks"].size(), 10u) << summary.dump(1);
+}
+
+TEST(ReportStage, RefusesBadInput) {
+  TempDir d;
+  pneuma::test::write_text(d / "m.json", simulation_metrics().dump());
+  pneuma::test::write_text(d / "not_metrics.json", "{\"frames\": []}");
+  pneuma::test::write_text(d / "bad_targets.yaml", "pneuma_targets: 1\ntargets:\n  - id: x\n    quantity: q\n    metric: no_such_metric\n    low: 1\n    source: s\n");
+  pneuma::test::write_text(d / "report.html", "good");
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{"--metrics", "missing.json"}, "missing.json"},
+      {{"--metrics", "not_metrics.json"}, "not a metrics.json"},
+      {{"--metrics", "m.json", "--targets", "bad_targets.yaml"}, "bad_targets.yaml:5"},
+  };
+  for (const auto& c : cases) {
+    auto args = c.args;
+    args.insert(args.end(), {"--report", "report.html"});
+    const ProcessResult r = run(d, args);
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
+    EXPECT_EQ(pneuma::test::read_text(d / "report.html"), "good") << "a good output survives a failed run";
+  }
+}
+
+}  // namespace
