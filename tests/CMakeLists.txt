@@ -129,3 +129,18 @@ pneuma_test(test_report_stage
   LIBS pneuma_core
   LABELS pipeline
   DEPENDS pneuma-report)
+# The malformed-input corpus (issue 11): every stage, each case made by code from good files.
+pneuma_test(test_malformed_inputs
+  SOURCES reliability/malformed_inputs_test.cpp
+  LIBS pneuma_vtk_io pneuma_imaging pneuma_itk_raw pneuma_anatomy
+  LABELS reliability
+  DEPENDS pneuma pneuma-labels pneuma-mesh pneuma-fibres pneuma-solve pneuma-measure pneuma-register pneuma-report pneuma-selftest)
+target_include_directories(test_malformed_inputs PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_malformed_inputs PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_privacy
+  SOURCES reliability/privacy_test.cpp
+  LIBS pneuma_itk_raw pneuma_core ZLIB::ZLIB
+  LABELS reliability
+  DEPENDS pneuma pneuma-labels)
+target_include_directories(test_privacy PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_privacy PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

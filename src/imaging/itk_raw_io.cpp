@@ -6,6 +6,8 @@
 #include <itkGDCMImageIO.h>
 #include <itkGDCMImageIOFactory.h>
 #include <itkGDCMSeriesFileNames.h>
+#include <itkImageSeriesWriter.h>
+#include <itkMetaDataObject.h>
 #include <itkImageSeriesReader.h>
 #include <itkMetaImageIOFactory.h>
 #include <itkNiftiImageIOFactory.h>
@@ -17,7 +19,11 @@
 #include <cstring>
 #include <mutex>
 
+#include <cmath>
+#include <memory>
+
 #include <fmt/format.h>
+#include <zlib.h>
 
 #include "core/atomic_output.h"
 #include "core/error.h"
@@ -36,6 +42,26 @@ void register_factories() {
     itk::PNGImageIOFactory::RegisterOneFactory();
     itk::GDCMImageIOFactory::RegisterOneFactory();
   });
+}
+
+// A gzip file is read whole once and its CRC checked: ITK's NIfTI reader stops after the last
+// voxel and never reaches the checksum, so a corrupted stream could decode to wrong labels.
+void verify_gzip(const fs::path& file) {
+  const std::string name = file.filename().string();
+  if (name.size() < 3 || name.compare(name.size() - 3, 3, ".gz") != 0) return;
+  gzFile gz = gzopen(file.string().c_str(), "rb");
+  if (!gz) throw InputError(file.string() + ": cannot open the compressed file");
+  std::vector<char> buffer(1 << 20);
+  int got = 0;
+  while ((got = gzread(gz, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
+  }
+  int code = Z_OK;
+  std::string why = got < 0 ? gzerror(gz, &code) : "";
+  if (why.rfind(file.string() + ": ", 0) == 0) why.erase(0, file.string().size() + 2);  // zlib repeats the name
+  const int closed = gzclose_r(gz);
+  if (got < 0 || closed != Z_OK)
+    throw InputError(fmt::format("{}: the compressed data are damaged ({}): the file is truncated or corrupt", file.string(),
+                                 !why.empty() ? why : closed == Z_BUF_ERROR ? "unexpected end of file" : "checksum or format error"));
 }
 
 template <typename Image>
@@ -137,6 +163,7 @@ RawImage read_typed(const fs::path& file, PixelKind kind, int components) {
   register_factories();
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
+  verify_gzip(file);
   RawImage out = read_file_as<Pixel>(file, kind);
   out.components = components;
   return out;
@@ -156,6 +183,7 @@ RawInfo probe_raw(const fs::path& file) {
     info.component_type = "dicom";
     return info;
   }
+  verify_gzip(file);
   auto io = itk::ImageIOFactory::CreateImageIO(file.string().c_str(), itk::CommonEnums::IOFileMode::ReadMode);
   if (!io) throw InputError(file.string() + ": not an image format Pneuma reads (NIfTI, NRRD, MetaImage, or a DICOM folder)");
   io->SetFileName(file.string());
@@ -164,6 +192,12 @@ RawInfo probe_raw(const fs::path& file) {
   } catch (const itk::ExceptionObject& e) {
     throw InputError(fmt::format("{}: cannot read the image header: {}", file.string(), e.GetDescription()));
   }
+  // As the header says it, before ITK's reader makes it positive by flipping the axis: a
+  // negative spacing would silently mirror the patient.
+  for (unsigned a = 0; a < io->GetNumberOfDimensions(); ++a)
+    if (!(io->GetSpacing(a) > 0) || !std::isfinite(io->GetSpacing(a)))
+      throw InputError(fmt::format("{}: voxel spacing {} mm along axis {} in the file's header; it must be positive (a reader would mirror or collapse the image)",
+                                   file.string(), io->GetSpacing(a), a));
   RawInfo info;
   info.dimension = static_cast<int>(io->GetNumberOfDimensions());
   info.components = static_cast<int>(io->GetNumberOfComponents());
@@ -207,6 +241,58 @@ RawImage read_raw(const fs::path& file, PixelKind kind, int components) {
     case PixelKind::Float32: return read_typed<float>(file, kind, 1);
   }
   throw Error("internal: pixel kind");
+}
+
+void write_dicom_series_raw(const RawGrid& g, const std::vector<std::int16_t>& hu, const fs::path& dir,
+                            const std::vector<std::pair<std::string, std::string>>& tags) {
+  register_factories();
+  using Image3 = itk::Image<std::int16_t, 3>;
+  using Image2 = itk::Image<std::int16_t, 2>;
+  auto image = Image3::New();
+  Image3::SizeType size;
+  Image3::SpacingType spacing;
+  Image3::PointType origin;
+  for (unsigned a = 0; a < 3; ++a) size[a] = static_cast<itk::SizeValueType>(g.size[a]), spacing[a] = g.spacing[a], origin[a] = g.origin[a];
+  image->SetRegions(Image3::RegionType(size));
+  image->SetSpacing(spacing);
+  image->SetOrigin(origin);
+  image->Allocate();
+  if (hu.size() != image->GetLargestPossibleRegion().GetNumberOfPixels()) throw Error("internal: DICOM pixels do not fill the grid");
+  std::memcpy(image->GetBufferPointer(), hu.data(), hu.size() * sizeof(std::int16_t));
+  fs::create_directories(dir);
+  auto dicom = itk::GDCMImageIO::New();
+  dicom->KeepOriginalUIDOn();
+  std::vector<std::string> names;
+  std::vector<itk::MetaDataDictionary*> dictionaries;
+  std::vector<std::unique_ptr<itk::MetaDataDictionary>> owned;
+  const std::string series_uid = "1.2.826.0.1.3680043.2.1125.7.1", study_uid = "1.2.826.0.1.3680043.2.1125.7.2";
+  for (int k = 0; k < g.size[2]; ++k) {
+    auto d = std::make_unique<itk::MetaDataDictionary>();
+    for (const auto& [tag, value] : tags) itk::EncapsulateMetaData<std::string>(*d, tag, value);
+    itk::EncapsulateMetaData<std::string>(*d, "0008|0060", "CT");
+    itk::EncapsulateMetaData<std::string>(*d, "0028|0004", "MONOCHROME2");
+    itk::EncapsulateMetaData<std::string>(*d, "0020|000d", study_uid);
+    itk::EncapsulateMetaData<std::string>(*d, "0020|000e", series_uid);
+    itk::EncapsulateMetaData<std::string>(*d, "0008|0018", series_uid + "." + std::to_string(k + 1));
+    itk::EncapsulateMetaData<std::string>(*d, "0020|0013", std::to_string(k + 1));
+    itk::EncapsulateMetaData<std::string>(*d, "0020|0037", "1\\0\\0\\0\\1\\0");
+    itk::EncapsulateMetaData<std::string>(*d, "0020|0032", fmt::format("{}\\{}\\{}", g.origin[0], g.origin[1], g.origin[2] + k * g.spacing[2]));
+    itk::EncapsulateMetaData<std::string>(*d, "0018|0050", fmt::format("{}", g.spacing[2]));
+    itk::EncapsulateMetaData<std::string>(*d, "0028|0030", fmt::format("{}\\{}", g.spacing[1], g.spacing[0]));
+    dictionaries.push_back(d.get());
+    owned.push_back(std::move(d));
+    names.push_back((dir / fmt::format("slice_{:04d}.dcm", k)).string());
+  }
+  auto writer = itk::ImageSeriesWriter<Image3, Image2>::New();
+  writer->SetInput(image);
+  writer->SetImageIO(dicom);
+  writer->SetFileNames(names);
+  writer->SetMetaDataDictionaryArray(&dictionaries);
+  try {
+    writer->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw Error(fmt::format("{}: cannot write the DICOM series: {}", dir.string(), e.GetDescription()));
+  }
 }
 
 void write_png_rgb_raw(const std::uint8_t* rgb, int width, int height, const fs::path& file) {

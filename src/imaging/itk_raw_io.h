@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pneuma::imaging::detail {
@@ -40,6 +41,11 @@ RawInfo probe_raw(const std::filesystem::path& file);
 // Reads any scalar 3D image converted to the given kind (Int32 for labels, Float32 for
 // intensities); `path` may be a DICOM series folder (the first series in it).
 RawImage read_raw_converted(const std::filesystem::path& path, PixelKind kind);
+
+// A CT as a DICOM series (one file a slice, int16 HU, identity directions) with the given
+// extra tags ("gggg|eeee" -> value): the privacy test writes patient fields this way.
+void write_dicom_series_raw(const RawGrid& grid, const std::vector<std::int16_t>& hu, const std::filesystem::path& dir,
+                            const std::vector<std::pair<std::string, std::string>>& tags);
 
 void write_png_rgb_raw(const std::uint8_t* rgb, int width, int height, const std::filesystem::path& file);
 

@@ -21,6 +21,7 @@
 #include <iterator>
 #include <regex>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "core/atomic_output.h"
@@ -189,6 +190,13 @@ meshing::TetMesh read_mesh_vtu(const fs::path& file, CellFields* extra, PointFie
     m.tets.push_back({static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)), static_cast<int>(ids->GetId(2)),
                       static_cast<int>(ids->GetId(3))});
     m.tet_label.push_back(label->GetValue(c));
+    // An inside-out or flat element would enter every integral with the wrong sign.
+    const auto& t = m.tets.back();
+    const auto& x0 = m.points[static_cast<std::size_t>(t[0])];
+    const double volume = (m.points[static_cast<std::size_t>(t[1])] - x0)
+                              .dot((m.points[static_cast<std::size_t>(t[2])] - x0).cross(m.points[static_cast<std::size_t>(t[3])] - x0)) / 6;
+    if (!(volume > 0))
+      throw InputError(fmt::format("{}: cell {} is inverted or flat (volume {:.3g} mm^3): the mesh must be positively oriented", file.string(), c, volume));
   }
   if (extra) read_arrays(g->GetCellData(), g->GetNumberOfCells(), "cell", "label", file, *extra);
   if (point_fields) read_arrays(g->GetPointData(), g->GetNumberOfPoints(), "point", "", file, *point_fields);

@@ -86,6 +86,10 @@ void run(StageContext& ctx) {
       const auto start = std::chrono::steady_clock::now();
       const Volume<float> moving = imaging::read_intensity_image(file);
       imaging::DemonsReport rep;
+      if (!(moving.grid == fixed.grid))
+        throw InputError(fmt::format("{}: on different grids from the reference phase {} ({}x{}x{} voxels against {}x{}x{}, or another spacing or origin)",
+                                     file.string(), phases.at(ref_phase).filename().string(), moving.grid.size[0], moving.grid.size[1], moving.grid.size[2],
+                                     fixed.grid.size[0], fixed.grid.size[1], fixed.grid.size[2]));
       field = imaging::register_demons(fixed, moving, s, &rep, [&](unsigned level, unsigned iteration, double metric) {
         progress.update(++done, fmt::format("phase {} level {} iteration {} mismatch {:.0f}", phase_name(phase), level + 1, iteration, metric));
       });
