@@ -144,3 +144,9 @@ pneuma_test(test_privacy
   DEPENDS pneuma pneuma-labels)
 target_include_directories(test_privacy PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_privacy PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pneuma_test(test_interruption
+  SOURCES reliability/interruption_test.cpp
+  LIBS pneuma_core nlohmann_json::nlohmann_json
+  LABELS reliability
+  DEPENDS pneuma pneuma-labels pneuma-mesh pneuma-fibres)
+target_compile_definitions(test_interruption PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
