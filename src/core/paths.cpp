@@ -1,5 +1,6 @@
 #include "core/paths.h"
 
+#include <regex>
 #include <system_error>
 
 namespace pneuma {
@@ -36,6 +37,17 @@ fs::path executable_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return ec ? fs::current_path() : exe.parent_path();
+}
+
+std::map<int, std::filesystem::path> numbered_image_files(const std::filesystem::path& dir, const std::string& prefix) {
+  std::map<int, std::filesystem::path> files;
+  const std::regex name(prefix + "_([0-9]+)\\.(nii\\.gz|nii|nrrd|mha)");
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string f = e.path().filename().string();
+    if (std::regex_match(f, m, name)) files[std::stoi(m[1].str())] = e.path();
+  }
+  return files;
 }
 
 }  // namespace pneuma

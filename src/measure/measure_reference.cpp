@@ -61,12 +61,8 @@ MeasureReference reference_from_model(const meshing::TetMesh& model, const nlohm
   }
   ref.dome_apex = position(d, "right_dome_apex");
   if (!ref.dome_apex) ref.notes.push_back("landmarks.json has no right dome apex: no MTDDCD");
-  if (lm.contains("point_a") && lm["point_a"].contains("position")) {
-    const auto& p = lm["point_a"]["position"];
-    ref.sternum = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-  } else {
-    ref.notes.push_back("landmarks.json has no point_a: no sternum displacement");
-  }
+  ref.sternum = position(lm, "point_a");
+  if (!ref.sternum) ref.notes.push_back("landmarks.json has no point_a: no sternum displacement");
   return ref;
 }
 

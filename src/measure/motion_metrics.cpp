@@ -12,6 +12,11 @@ const char* side_name(int side) { return side > 0 ? "left" : "right"; }
 double round6(double x) { return std::round(x * 1e6) / 1e6 + 0.0; }  // + 0.0: no "-0"
 nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(round6(*v)) : nlohmann::json(nullptr); }
 std::string csv(const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v + 0.0) : ""; }
+// D/D1 on line l; nullopt where either is missing or D1 is too small to divide by.
+std::optional<double> d_over_d1(const FrameMetrics& f, std::size_t l) {
+  if (!f.D_mm[l] || !f.D_mm[0] || std::abs(*f.D_mm[0]) <= 1e-6) return std::nullopt;
+  return *f.D_mm[l] / *f.D_mm[0];
+}
 }  // namespace
 
 std::vector<Eigen::Vector3d> MeasureReference::all_points() const {
@@ -95,8 +100,7 @@ static nlohmann::json frame_json(const FrameMetrics& f) {
   nlohmann::json D = nlohmann::json::object(), ratio = nlohmann::json::object();
   for (std::size_t l = 0; l < 3; ++l) {
     D[kLines[l]] = opt(f.D_mm[l]);
-    const bool can = f.D_mm[l] && f.D_mm[0] && std::abs(*f.D_mm[0]) > 1e-6;
-    ratio[kLines[l]] = can ? nlohmann::json(round6(*f.D_mm[l] / *f.D_mm[0])) : nlohmann::json(nullptr);
+    ratio[kLines[l]] = opt(d_over_d1(f, l));
   }
   j["D_mm"] = D;
   j["D_over_D1"] = ratio;
@@ -145,12 +149,8 @@ std::string timeline_csv(const std::vector<FrameMetrics>& frames) {
       "time_s,frame,D_L1_mm,D_L2_mm,D_L3_mm,D_L2_over_D1,D_L3_over_D1,mtddcd_mm,sternum_ventral_mm,lung_volume_change_ml,"
       "air_in_ml,alveolar_pressure_cmH2O,pleural_pressure_cmH2O\n";
   for (const auto& f : frames) {
-    auto ratio = [&](std::size_t l) -> std::optional<double> {
-      if (!f.D_mm[l] || !f.D_mm[0] || std::abs(*f.D_mm[0]) <= 1e-6) return std::nullopt;
-      return *f.D_mm[l] / *f.D_mm[0];
-    };
     s += fmt::format("{:.6g},{},{},{},{},{},{},{},{},{},{},{},{}\n", f.time_s, f.name, csv(f.D_mm[0]), csv(f.D_mm[1]), csv(f.D_mm[2]),
-                     csv(ratio(1)), csv(ratio(2)), csv(f.mtddcd_mm), csv(f.sternum_ventral_mm), csv(f.lung_volume_change_ml),
+                     csv(d_over_d1(f, 1)), csv(d_over_d1(f, 2)), csv(f.mtddcd_mm), csv(f.sternum_ventral_mm), csv(f.lung_volume_change_ml),
                      csv(f.air_in_ml), csv(f.alveolar_pressure_cmH2O), csv(f.pleural_pressure_cmH2O));
   }
   return s;

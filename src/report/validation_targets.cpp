@@ -29,6 +29,8 @@ std::optional<double> rib_mean(const nlohmann::json& frame, int from, int to, co
   return sum / n;
 }
 
+bool within_band(const Target& t, double v) { return (!t.low || v >= *t.low - 1e-12) && (!t.high || v <= *t.high + 1e-12); }
+
 }  // namespace
 
 std::vector<Target> read_targets(const YamlDocument& doc) {
@@ -92,7 +94,7 @@ Check check_metrics(const Target& t, const nlohmann::json& m) {
     const auto& pairs = m["landmarks"]["pairs"];
     if (!pairs.empty()) c.value = number(pairs.back()["all"].value("mean_mm", nlohmann::json())), c.detail = pairs.back().value("file", std::string());
   }
-  if (c.value) c.within = (!t.low || *c.value >= *t.low - 1e-12) && (!t.high || *c.value <= *t.high + 1e-12);
+  if (c.value) c.within = within_band(t, *c.value);
   return c;
 }
 
@@ -108,7 +110,7 @@ Check check_registration(const Target& t, const nlohmann::json& r, const std::st
   if (worst < 0) return c;
   c.value = std::max(lungs, wall);
   c.detail = fmt::format("worst phase {:02d}: lungs {:.2f} mm, chest wall {:.2f} mm", worst, lungs, wall);
-  c.within = (!t.high || *c.value <= *t.high) && (!t.low || *c.value >= *t.low);
+  c.within = within_band(t, *c.value);
   return c;
 }
 

@@ -17,8 +17,6 @@ using namespace mechanics;
 
 namespace {
 
-std::string escape(const std::string& s) { return escape_markup(s); }
-
 // FEBio names: no spaces or markup, unique.
 std::string febio_name(std::string s) {
   for (char& c : s)
@@ -29,7 +27,7 @@ std::string febio_name(std::string s) {
 // text for inside an XML comment: no "--"
 std::string comment_text(std::string s) {
   for (std::size_t k; (k = s.find("--")) != std::string::npos;) s.replace(k, 2, "- -");
-  return escape(s);
+  return escape_markup(s);
 }
 
 std::string vec(const Eigen::Vector3d& v) { return fmt::format("{:.9g},{:.9g},{:.9g}", v.x(), v.y(), v.z()); }

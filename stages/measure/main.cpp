@@ -11,6 +11,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/paths.h"
 #include "core/progress.h"
 #include "imaging/image_io.h"
 #include "io/csv_table.h"
@@ -128,13 +129,7 @@ std::vector<FrameMetrics> measure_simulation(const StageContext& ctx, std::vecto
 
 // displacement_NN.nii.gz, by phase number.
 std::map<int, fs::path> field_files(const fs::path& dir) {
-  std::map<int, fs::path> files;
-  const std::regex name("displacement_([0-9]+)\\.(nii\\.gz|nii|nrrd|mha)");
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string f = e.path().filename().string();
-    if (std::regex_match(f, m, name)) files[std::stoi(m[1].str())] = e.path();
-  }
+  auto files = numbered_image_files(dir, "displacement");
   if (files.empty()) throw InputError(dir.string() + ": no displacement_NN.nii.gz files");
   return files;
 }

@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <regex>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include "core/atomic_output.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/paths.h"
 #include "core/progress.h"
 #include "imaging/image_io.h"
 #include "imaging/registration.h"
@@ -23,23 +23,11 @@ using namespace pneuma;
 
 namespace {
 
-// <prefix>_NN.<image extension>, by phase number.
-std::map<int, fs::path> numbered_files(const fs::path& dir, const std::string& prefix) {
-  std::map<int, fs::path> files;
-  const std::regex name(prefix + "_([0-9]+)\\.(nii\\.gz|nii|nrrd|mha)");
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string f = e.path().filename().string();
-    if (std::regex_match(f, m, name)) files[std::stoi(m[1].str())] = e.path();
-  }
-  return files;
-}
-
 std::string phase_name(int phase) { return fmt::format("{:02d}", phase); }
 
 void run(StageContext& ctx) {
   const auto& p = ctx.params();
-  const auto phases = numbered_files(ctx.input("fourdct"), "phase");
+  const auto phases = numbered_image_files(ctx.input("fourdct"), "phase");
   if (phases.size() < 2) throw InputError(ctx.input("fourdct").string() + ": fewer than two phase_NN images");
   const int ref_phase = p["reference_phase"].get<int>();
   if (!phases.count(ref_phase)) throw InputError(fmt::format("{}: no reference phase {} (phase_{}.nii.gz)", ctx.input("fourdct").string(), ref_phase, phase_name(ref_phase)));
@@ -63,7 +51,7 @@ void run(StageContext& ctx) {
   std::map<int, fs::path> truth;
   std::optional<LabelVolume> tissue;
   if (ctx.has_input("truth")) {
-    truth = numbered_files(ctx.input("truth"), "displacement");
+    truth = numbered_image_files(ctx.input("truth"), "displacement");
     if (!ctx.has_input("tissue")) throw UsageError("--truth needs --tissue (the regions the error is reported in)");
   }
   if (ctx.has_input("tissue")) tissue = imaging::read_labels(ctx.input("tissue"));

@@ -340,9 +340,8 @@ void run(StageContext& ctx) {
     nlohmann::json summary{{"title", title}, {"pneuma_version", kPneumaVersion}, {"motions", names}, {"checks", checks_json}};
     write_file_atomic(ctx.output("summary"), summary.dump(1) + "\n");
   }
-  int within = 0, outside = 0, missing = 0;
-  for (const auto& c : checks_json) (c["mark"] == "within" ? within : c["mark"] == "outside" ? outside : missing)++;
-  log::info("{} checks: {} within, {} outside, {} not measured", checks_json.size(), within, outside, missing);
+  const auto within = std::count_if(checks_json.begin(), checks_json.end(), [](const nlohmann::json& c) { return c["mark"] == "within"; });
+  log::info("{} checks: {} within, {} outside", checks_json.size(), within, static_cast<long>(checks_json.size()) - within);
 }
 
 }  // namespace

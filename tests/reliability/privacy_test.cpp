@@ -43,10 +43,8 @@ void expect_no_patient_fields(const fs::path& root, const fs::path& skip, const 
     if (!e.is_regular_file() || e.path().string().rfind(skip.string(), 0) == 0) continue;
     ++files;
     const std::string text = content(e.path());
-    for (const auto& [tag, value] : kPatient) {
-      EXPECT_EQ(text.find(value), std::string::npos) << e.path().filename() << " holds " << tag;
-      EXPECT_EQ(text.find("Doe"), std::string::npos) << e.path().filename();
-    }
+    for (const auto& [tag, value] : kPatient) EXPECT_EQ(text.find(value), std::string::npos) << e.path().filename() << " holds " << tag;
+    EXPECT_EQ(text.find("Doe"), std::string::npos) << e.path().filename();
   }
   EXPECT_GT(files, 3u);
   for (const auto& [tag, value] : kPatient) EXPECT_EQ(log.find(value), std::string::npos) << "the log holds " << tag;
