@@ -13,6 +13,7 @@ endif()
 option(PNEUMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PNEUMA_BUILD_TESTS "Build the test suite" ON)
 option(PNEUMA_BUILD_BENCH "Build the benchmarks" ON)
+option(PNEUMA_FUZZ "Build the libFuzzer targets (clang; tests/fuzz, scripts/fuzz.sh)" OFF)
 
 # Every executable lands in <build>/bin: the driver finds its stages beside itself.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -25,6 +26,15 @@ include(PneumaDependencies)
 
 if(PNEUMA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PNEUMA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PNEUMA_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  # Coverage for libFuzzer everywhere; the fuzz targets link -fsanitize=fuzzer themselves.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake pkg-config ccache
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer
+  clang libclang-rt-dev
   # geometry, imaging, visualisation, linear algebra
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev
   libinsighttoolkit5-dev libvtk9-dev libeigen3-dev

@@ -43,18 +43,22 @@ pneuma_warnings(pneuma_render_vtk)
 
 # Anatomy: TotalSegmentator ids, the phantom.
 add_library(pneuma_anatomy STATIC
-  anatomy/totalsegmentator_ids.cpp anatomy/label_schema.cpp anatomy/label_colours.cpp
+  anatomy/totalsegmentator_ids.cpp anatomy/label_schema.cpp anatomy/label_colours.cpp anatomy/landmarks_file.cpp
   anatomy/phantom/swept_tube.cpp anatomy/phantom/thorax_model.cpp anatomy/phantom/breathing_motion.cpp
   anatomy/phantom/phantom_render.cpp anatomy/phantom/ground_truth.cpp anatomy/phantom/phantom_checks.cpp)
 target_link_libraries(pneuma_anatomy PUBLIC pneuma_core nlohmann_json::nlohmann_json)
 pneuma_warnings(pneuma_anatomy)
 
 # Completing a segmentation into Pneuma's label schema (the labels stage's work).
+# The label map reader alone (no ITK: the fuzz build compiles it with clang, which Debian's ITK refuses).
+add_library(pneuma_label_import STATIC anatomy/completion/label_import.cpp)
+target_link_libraries(pneuma_label_import PUBLIC pneuma_io pneuma_anatomy)
+pneuma_warnings(pneuma_label_import)
 add_library(pneuma_completion STATIC
-  anatomy/completion/label_import.cpp anatomy/completion/volume_ops.cpp anatomy/completion/rib_numbering.cpp
+  anatomy/completion/volume_ops.cpp anatomy/completion/rib_numbering.cpp
   anatomy/completion/cartilage.cpp anatomy/completion/body_and_pleura.cpp anatomy/completion/diaphragm.cpp
   anatomy/completion/intercostal.cpp anatomy/completion/labels_pipeline.cpp)
-target_link_libraries(pneuma_completion PUBLIC pneuma_io pneuma_anatomy PRIVATE pneuma_imaging)
+target_link_libraries(pneuma_completion PUBLIC pneuma_label_import pneuma_io pneuma_anatomy PRIVATE pneuma_imaging)
 pneuma_warnings(pneuma_completion)
 
 # CGAL adapter (one translation unit: Mesh_3 costs ~1 min and ~4 GB to compile at -O3).

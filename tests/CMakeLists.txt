@@ -44,7 +44,7 @@ pneuma_test(test_pipeline
   LABELS pipeline
   DEPENDS pneuma pneuma-selftest)
 pneuma_test(test_anatomy
-  SOURCES unit/anatomy/phantom_test.cpp
+  SOURCES unit/anatomy/phantom_test.cpp unit/anatomy/landmarks_file_test.cpp
   LIBS pneuma_anatomy)
 pneuma_test(test_anatomy_slow
   SOURCES unit/anatomy/phantom_slow_test.cpp
@@ -150,3 +150,4 @@ pneuma_test(test_interruption
   LABELS reliability
   DEPENDS pneuma pneuma-labels pneuma-mesh pneuma-fibres)
 target_compile_definitions(test_interruption PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(fuzz)

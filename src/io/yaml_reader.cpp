@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/utf8.h"
+
 namespace pneuma {
 
 namespace {
@@ -40,6 +42,18 @@ YamlDocument YamlDocument::load_file(const std::filesystem::path& file) {
 }
 
 YamlDocument YamlDocument::load_string(const std::string& text, std::string source_name) {
+  // YAML is Unicode text. Without this check a stray Latin-1 byte passes yaml-cpp and fails
+  // much later, where the parameters become JSON, in a message that names no file.
+  const bool utf16_or_32 = text.size() >= 2 && (text.compare(0, 2, "\xFF\xFE") == 0 || text.compare(0, 2, "\xFE\xFF") == 0 ||
+                                                 text.compare(0, 2, std::string("\0\0", 2)) == 0 || text[1] == '\0');
+  if (const auto bad = first_invalid_utf8(text); bad && !utf16_or_32) {
+    const std::size_t newline = *bad == 0 ? std::string::npos : text.rfind('\n', *bad - 1);
+    const std::size_t line_begin = newline == std::string::npos ? 0 : newline + 1;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(line_begin), '\n');
+    const std::size_t column = *bad - line_begin + 1;
+    throw ConfigError(fmt::format("{}:{}:{}: not UTF-8 text (byte 0x{:02X}): save the file as UTF-8", source_name, line, column,
+                                  static_cast<unsigned char>(text[*bad])));
+  }
   try {
     YAML::Node root = YAML::Load(text);
     return YamlDocument(root, std::move(source_name));

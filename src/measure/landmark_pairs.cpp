@@ -23,7 +23,7 @@ std::vector<std::string> split(const std::string& line, char sep) {
   return out;
 }
 
-double number(const std::string& text, const fs::path& file, std::size_t line, const std::string& what) {
+double number(const std::string& text, const std::string& file, std::size_t line, const std::string& what) {
   std::size_t used = 0;
   double v = 0;
   try {
@@ -34,21 +34,27 @@ double number(const std::string& text, const fs::path& file, std::size_t line, c
   std::size_t rest = used;
   while (rest < text.size() && std::isspace(static_cast<unsigned char>(text[rest]))) ++rest;
   if (used == 0 || rest != text.size() || !std::isfinite(v))
-    throw InputError(fmt::format("{}:{}: {} is not a number: '{}'", file.string(), line, what, text));
+    throw InputError(fmt::format("{}:{}: {} is not a number: '{}'", file, line, what, text));
   return v;
 }
 
-std::ifstream open(const fs::path& file) {
-  std::ifstream in(file);
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open the landmark file");
-  return in;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace
 
 std::vector<Eigen::Vector3d> read_dirlab_points(const fs::path& file, const Eigen::Vector3d& spacing) {
-  if (!(spacing.array() > 0).all() || !spacing.allFinite()) throw InputError(file.string() + ": the voxel spacing must be positive");
-  auto in = open(file);
+  return parse_dirlab_points(read_text(file), file.string(), spacing);
+}
+
+std::vector<Eigen::Vector3d> parse_dirlab_points(const std::string& text, const std::string& file, const Eigen::Vector3d& spacing) {
+  if (!(spacing.array() > 0).all() || !spacing.allFinite()) throw InputError(file + ": the voxel spacing must be positive");
+  std::istringstream in(text);
   std::vector<Eigen::Vector3d> pts;
   std::string line;
   std::size_t n = 0;
@@ -58,19 +64,23 @@ std::vector<Eigen::Vector3d> read_dirlab_points(const fs::path& file, const Eige
     std::vector<std::string> w;
     for (std::string s; words >> s;) w.push_back(s);
     if (w.empty()) continue;
-    if (w.size() != 3) throw InputError(fmt::format("{}:{}: expected three voxel indices 'x y z', found {} values", file.string(), n, w.size()));
+    if (w.size() != 3) throw InputError(fmt::format("{}:{}: expected three voxel indices 'x y z', found {} values", file, n, w.size()));
     Eigen::Vector3d idx;
     for (int a = 0; a < 3; ++a) idx[a] = number(w[static_cast<std::size_t>(a)], file, n, "xyz"[a] + std::string(" index"));
-    pts.emplace_back((idx.x() - 1) * spacing.x(), (idx.y() - 1) * spacing.y(), -(idx.z() - 1) * spacing.z());
+    const Eigen::Vector3d mm((idx.x() - 1) * spacing.x(), (idx.y() - 1) * spacing.y(), -(idx.z() - 1) * spacing.z());
+    if (!mm.allFinite()) throw InputError(fmt::format("{}:{}: the voxel indices are too large to be a position", file, n));
+    pts.push_back(mm);
   }
-  if (pts.empty()) throw InputError(file.string() + ": no landmarks");
+  if (pts.empty()) throw InputError(file + ": no landmarks");
   return pts;
 }
 
-LandmarkPairs read_landmark_csv(const fs::path& file) {
-  auto in = open(file);
+LandmarkPairs read_landmark_csv(const fs::path& file) { return parse_landmark_csv(read_text(file), file.string()); }
+
+LandmarkPairs parse_landmark_csv(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line)) throw InputError(file.string() + ": empty file");
+  if (!std::getline(in, line)) throw InputError(file + ": empty file");
   const auto header = split(line, ',');
   const char* want[6] = {"x_ref", "y_ref", "z_ref", "x", "y", "z"};
   int col[6];
@@ -80,7 +90,7 @@ LandmarkPairs read_landmark_csv(const fs::path& file) {
       t.erase(std::remove_if(t.begin(), t.end(), [](unsigned char ch) { return std::isspace(ch); }), t.end());
       return t == want[c];
     });
-    if (it == header.end()) throw InputError(fmt::format("{}:1: no column '{}' (the header must name x_ref,y_ref,z_ref,x,y,z)", file.string(), want[c]));
+    if (it == header.end()) throw InputError(fmt::format("{}:1: no column '{}' (the header must name x_ref,y_ref,z_ref,x,y,z)", file, want[c]));
     col[c] = static_cast<int>(it - header.begin());
   }
   LandmarkPairs p;
@@ -91,13 +101,13 @@ LandmarkPairs read_landmark_csv(const fs::path& file) {
     const auto cells = split(line, ',');
     Eigen::Vector3d a, b;
     for (int c = 0; c < 6; ++c) {
-      if (static_cast<std::size_t>(col[c]) >= cells.size()) throw InputError(fmt::format("{}:{}: missing column '{}'", file.string(), n, want[c]));
+      if (static_cast<std::size_t>(col[c]) >= cells.size()) throw InputError(fmt::format("{}:{}: missing column '{}'", file, n, want[c]));
       (c < 3 ? a : b)[c % 3] = number(cells[static_cast<std::size_t>(col[c])], file, n, want[c]);
     }
     p.reference.push_back(a);
     p.moved.push_back(b);
   }
-  if (p.reference.empty()) throw InputError(file.string() + ": no landmark pairs");
+  if (p.reference.empty()) throw InputError(file + ": no landmark pairs");
   return p;
 }
 

@@ -15,11 +15,14 @@ namespace pneuma::measure {
 // DIR-Lab points in mm: ((i-1) sx, (j-1) sy, -(k-1) sz), so +z is cranial as in LPS. Throws
 // InputError naming the file and line.
 std::vector<Eigen::Vector3d> read_dirlab_points(const std::filesystem::path& file, const Eigen::Vector3d& spacing_mm);
+// The same from the file's text; `source` names it in messages.
+std::vector<Eigen::Vector3d> parse_dirlab_points(const std::string& text, const std::string& source, const Eigen::Vector3d& spacing_mm);
 
 struct LandmarkPairs {
   std::vector<Eigen::Vector3d> reference, moved;
 };
 LandmarkPairs read_landmark_csv(const std::filesystem::path& file);
+LandmarkPairs parse_landmark_csv(const std::string& text, const std::string& source);
 
 struct DisplacementStats {
   std::size_t count = 0;

@@ -1,6 +1,6 @@
 #include "simulation/solve_case.h"
 
-#include "io/json_file.h"
+#include "anatomy/landmarks_file.h"
 #include "io/vtk_mesh_io.h"
 #include "io/yaml_reader.h"
 
@@ -11,7 +11,7 @@ SolveCase read_solve_case(const std::filesystem::path& model, const std::filesys
   c.scenario = read_scenario(YamlDocument::load_file(scenario));
   io::CellFields fields;
   const meshing::TetMesh mesh = io::read_mesh_vtu(model, &fields);
-  c.built = build_model(mesh, fields, io::read_json_file(landmarks), c.scenario, landmarks.string());
+  c.built = build_model(mesh, fields, read_landmarks(landmarks, mesh.points.size()), c.scenario, landmarks.string());
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "anatomy/landmarks_file.h"
 #include "catalog.h"
 #include "core/atomic_output.h"
 #include "core/error.h"
@@ -15,7 +16,6 @@
 #include "core/progress.h"
 #include "imaging/image_io.h"
 #include "io/csv_table.h"
-#include "io/json_file.h"
 #include "io/stage_cli.h"
 #include "io/vtk_mesh_io.h"
 #include "measure/field_motion.h"
@@ -40,7 +40,7 @@ measure::MeasureReference model_reference(const StageContext& ctx, const char* s
   if (!ctx.has_input("model") || !ctx.has_input("landmarks"))
     throw UsageError(fmt::format("measuring {} needs --model and --landmarks (the fibres stage's model.vtu and landmarks.json)", source));
   const meshing::TetMesh model = io::read_mesh_vtu(ctx.input("model"));
-  auto ref = measure::reference_from_model(model, io::read_json_file(ctx.input("landmarks")));
+  auto ref = measure::reference_from_model(model, read_landmarks(ctx.input("landmarks"), model.points.size()));
   for (const auto& note : ref.notes) log::warn("{}", note);
   return ref;
 }

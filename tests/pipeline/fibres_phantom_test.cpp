@@ -15,6 +15,7 @@
 #include "anatomy/fibres/body_axis.h"
 #include "anatomy/fibres/build_model.h"
 #include "anatomy/label_schema.h"
+#include "anatomy/landmarks_file.h"
 #include "core/hash.h"
 #include "imaging/image_io.h"
 #include "io/vtk_mesh_io.h"
@@ -322,7 +323,8 @@ TEST(FibresStage, WritesTheModelLandmarksAndPicturesAndRefusesBadRules) {
   const std::string vtu = test::read_text(dir / "model.vtu");
   for (const char* array : {"\"fibre\"", "\"group\"", "\"interspace\"", "\"fragment\"", "\"gamma_external_intercostal\"", "\"gamma_diaphragm_costal\""})
     EXPECT_NE(vtu.find(array), std::string::npos) << array;
-  const auto lm = nlohmann::json::parse(test::read_text(dir / "landmarks.json"));
+  // the file passes the schema its readers check (anatomy/landmarks_file.h)
+  const auto lm = read_landmarks(dir / "landmarks.json", io::read_mesh_vtu(dir / "model.vtu").points.size());
   EXPECT_TRUE(lm.contains("ribs"));
   for (const char* png : {"external_intercostal_front.png", "internal_intercostal_left.png", "diaphragm_below.png"})
     EXPECT_GT(fs::file_size(dir / "pictures" / png), 20000u) << png;
@@ -347,7 +349,7 @@ TEST(FibresStage, RealTotalSegmentatorLowerThorax) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run(dir, "pneuma-fibres", {"--mesh", "mesh.vtu", "--model", "model.vtu", "--landmarks", "landmarks.json"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto lm = nlohmann::json::parse(test::read_text(dir / "landmarks.json"));
+  const auto lm = read_landmarks(dir / "landmarks.json", io::read_mesh_vtu(dir / "model.vtu").points.size());
   // the lower thorax has no sternum and no upper ribs: those are listed as missing, with a reason
   std::set<std::string> missing;
   for (const auto& m : lm["missing"]) missing.insert(m["landmark"].get<std::string>());

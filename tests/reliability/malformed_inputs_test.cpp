@@ -227,6 +227,15 @@ std::vector<Case> corpus() {
                  return std::vector<std::string>{"--model", "model.vtu", "--landmarks", "landmarks.json", "--scenario", "scenario.yaml"};
                },
                {"landmarks.json"}, solve_out()});
+  c.push_back({"solve: landmarks.json naming a node the model does not have", "pneuma-solve", [](const fs::path& d) {
+                 model(d);
+                 auto lm = nlohmann::json::parse(test::read_text(d / "landmarks.json"));
+                 lm["fixed_end"].push_back(100000);
+                 test::write_text(d / "landmarks.json", lm.dump());
+                 test::write_text(d / "scenario.yaml", scenario());
+                 return std::vector<std::string>{"--model", "model.vtu", "--landmarks", "landmarks.json", "--scenario", "scenario.yaml"};
+               },
+               {"landmarks.json", "fixed_end[", "node 100000 is not in model.vtu"}, solve_out()});
 
   // The driver.
   auto pipeline = [&](std::string name, std::string yaml, std::vector<std::string> says) {
@@ -240,6 +249,8 @@ std::vector<Case> corpus() {
   pipeline("pipeline with a cycle", head + "  x:\n    stage: selftest\n    inputs: {source: \"${y.result}\"}\n    outputs: {result: x.txt}\n  y:\n    stage: selftest\n    inputs: {source: \"${x.result}\"}\n    outputs: {result: y.txt}\n", {"pipeline.yaml", "cycle"});
   pipeline("pipeline with a duplicate output", head + "  x:\n    stage: selftest\n    outputs: {result: same.txt}\n  y:\n    stage: selftest\n    outputs: {result: same.txt}\n", {"same.txt"});
   pipeline("pipeline output escaping the output root", head + "  x:\n    stage: selftest\n    outputs: {result: ../../escaped.txt}\n", {"pipeline.yaml", "escaped.txt"});
+  pipeline("pipeline.yaml that is not UTF-8", head + "  x:\n    stage: selftest\n    outputs: {result: x.txt}\n    params: {message: M\xFCller}\n",
+           {"pipeline.yaml:9:24:", "not UTF-8"});
   pipeline("pipeline naming an unknown stage", head + "  x:\n    stage: rm_rf\n    outputs: {result: x.txt}\n", {"pipeline.yaml:7", "rm_rf"});
 
   // Measure, register, report.
@@ -249,6 +260,15 @@ std::vector<Case> corpus() {
                  return std::vector<std::string>{"--pairs", "a.txt", "--pairs", "b.txt", "--set", "dirlab_spacing_mm=[1,1,2.5]"};
                },
                {"b.txt:2"}, {{"--metrics", "out/metrics.json"}}});
+  c.push_back({"measure: landmarks.json with a rib of the wrong shape", "pneuma-measure", [](const fs::path& d) {
+                 model(d);
+                 auto lm = nlohmann::json::parse(test::read_text(d / "landmarks.json"));
+                 lm["ribs"] = nlohmann::json::array({{{"side", "left"}, {"index", 5}, {"nodes", "all"}}});
+                 test::write_text(d / "landmarks.json", lm.dump());
+                 fs::create_directories(d / "results");
+                 return std::vector<std::string>{"--model", "model.vtu", "--landmarks", "landmarks.json", "--results", "results"};
+               },
+               {"landmarks.json", "ribs[0].nodes"}, {{"--metrics", "out/metrics.json"}}});
   c.push_back({"measure: results folder without results.pvd", "pneuma-measure", [](const fs::path& d) {
                  model(d);
                  fs::create_directories(d / "results");

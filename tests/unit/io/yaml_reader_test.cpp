@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/utf8.h"
+
 using namespace pneuma;
 
 namespace {
@@ -19,6 +21,24 @@ TEST(YamlReader, InvalidYamlReportsLineAndColumn) {
   const std::string msg = error_of([] { YamlDocument::load_string("a: 1\nb: [1, 2\n", "p.yaml"); });
   EXPECT_NE(msg.find("p.yaml:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("invalid YAML"), std::string::npos) << msg;
+}
+
+// Found by the pipeline.yaml fuzzer: a Latin-1 byte passed yaml-cpp and failed later, where
+// parameters become JSON, as "[json.exception.type_error.316] invalid UTF-8 byte" naming no file.
+TEST(YamlReader, TextThatIsNotUtf8IsNamedByLineAndColumn) {
+  EXPECT_EQ(error_of([] { YamlDocument::load_string("a: 1\nname: M\xFCller\n", "p.yaml"); }),
+            "p.yaml:2:8: not UTF-8 text (byte 0xFC): save the file as UTF-8");
+  EXPECT_EQ(error_of([] { YamlDocument::load_string("\xFF", "p.yaml"); }), "p.yaml:1:1: not UTF-8 text (byte 0xFF): save the file as UTF-8");
+  EXPECT_EQ(error_of([] { YamlDocument::load_string("name: M\xC3\xBCller \xE2\x82\xAC \xF0\x9F\x98\x80\n", "p.yaml"); }), "(no error)");
+}
+
+TEST(Utf8, RefusesOverlongSurrogateTruncatedAndOutOfRangeSequences) {
+  EXPECT_FALSE(first_invalid_utf8("plain \xC3\xBC \xE2\x82\xAC \xF4\x8F\xBF\xBF"));
+  EXPECT_EQ(first_invalid_utf8("a\xC0\xAF"), 1u);          // overlong '/'
+  EXPECT_EQ(first_invalid_utf8("ab\xED\xA0\x80"), 2u);     // UTF-16 surrogate
+  EXPECT_EQ(first_invalid_utf8("\xE2\x82"), 0u);            // truncated
+  EXPECT_EQ(first_invalid_utf8("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
+  EXPECT_EQ(first_invalid_utf8("x\x80"), 1u);               // a lone continuation byte
 }
 
 TEST(YamlReader, UnknownKeyPointsAtTheKey) {
