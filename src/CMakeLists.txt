@@ -57,7 +57,7 @@ pneuma_warnings(pneuma_label_import)
 add_library(pneuma_completion STATIC
   anatomy/completion/volume_ops.cpp anatomy/completion/rib_numbering.cpp
   anatomy/completion/cartilage.cpp anatomy/completion/body_and_pleura.cpp anatomy/completion/diaphragm.cpp
-  anatomy/completion/intercostal.cpp anatomy/completion/labels_pipeline.cpp)
+  anatomy/completion/intercostal.cpp anatomy/completion/mediastinum.cpp anatomy/completion/labels_pipeline.cpp)
 target_link_libraries(pneuma_completion PUBLIC pneuma_label_import pneuma_io pneuma_anatomy PRIVATE pneuma_imaging)
 pneuma_warnings(pneuma_completion)
 

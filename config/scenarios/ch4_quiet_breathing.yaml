@@ -26,6 +26,12 @@ materials:
   # breathe (docs/breathing.md gives the numbers).
   lung: {law: porous_neo_hookean, mu: 6.92e-5, lambda: 1.04e-4, permeability: 9.0e7}
   heart: {law: neo_hookean, mu: 0.21, lambda: 0.32}
+  # The mediastinum and the endothoracic lining (the soft tissue between the pleural layer and
+  # the ribs) close both pleural cavities: without them the pleural layers' outer faces are free
+  # and the lungs follow the diaphragm at constant volume (docs/breathing.md). Not in the
+  # thesis; a soft solid for fat and connective tissue: mu = 1 kPa, nu = 0.49 [estimate].
+  mediastinum: {law: neo_hookean, mu: 1.0e-3, lambda: 0.049}
+  endothoracic: {law: neo_hookean, mu: 1.0e-3, lambda: 0.049}
 supports:
   - {tissue: vertebra, components: [x, y, z]}
 muscles:

@@ -21,6 +21,8 @@ materials:
   # breathe (docs/breathing.md gives the numbers).
   lung: {law: porous_neo_hookean, mu: 6.92e-5, lambda: 1.04e-4, permeability: 9.0e7}
   heart: {law: neo_hookean, mu: 0.21, lambda: 0.32}
+  mediastinum: {law: neo_hookean, mu: 1.0e-3, lambda: 0.049}  # as ch4_quiet_breathing.yaml
+  endothoracic: {law: neo_hookean, mu: 1.0e-3, lambda: 0.049}
 supports:
   - {tissue: vertebra, components: [x, y, z]}
 muscles:

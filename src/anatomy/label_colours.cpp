@@ -26,6 +26,8 @@ std::array<std::uint8_t, 3> tissue_colour(int id) {
     case T::InternalIntercostal: return d->index % 2 ? Colour{150, 60, 200} : Colour{110, 40, 160};
     case T::ParasternalIntercostal: return {250, 60, 140};
     case T::SoftTissue: return {120, 110, 100};
+    case T::Mediastinum: return {235, 200, 120};
+    case T::Endothoracic: return {165, 200, 175};
     default: return {0, 0, 0};
   }
 }

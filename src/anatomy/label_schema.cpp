@@ -38,6 +38,8 @@ std::optional<LabelInfo> describe(std::uint8_t id) {
     case kCentralTendon: return make(Tissue::CentralTendon, 0, 0);
     case kDiaphragmCostal: return make(Tissue::DiaphragmCostal, 0, 0);
     case kDiaphragmCrural: return make(Tissue::DiaphragmCrural, 0, 0);
+    case kMediastinum: return make(Tissue::Mediastinum, 0, 0);
+    case kEndothoracic: return make(Tissue::Endothoracic, 0, 0);
     default: break;
   }
   auto in = [&](int base, int count) { return id >= base && id < base + count; };
@@ -72,6 +74,8 @@ std::string tissue_name(Tissue t) {
     case Tissue::ExternalIntercostal: return "external_intercostal";
     case Tissue::InternalIntercostal: return "internal_intercostal";
     case Tissue::ParasternalIntercostal: return "parasternal_intercostal";
+    case Tissue::Mediastinum: return "mediastinum";
+    case Tissue::Endothoracic: return "endothoracic";
   }
   return "?";
 }
@@ -93,6 +97,8 @@ std::string material_group(Tissue t) {
     case Tissue::Heart: return "heart";
     case Tissue::Abdomen: return "abdomen";
     case Tissue::SoftTissue: return "soft_tissue";
+    case Tissue::Mediastinum: return "mediastinum";
+    case Tissue::Endothoracic: return "endothoracic";
     case Tissue::Background: return "none";
   }
   return "?";

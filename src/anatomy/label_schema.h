@@ -28,6 +28,8 @@ enum class Tissue {
   ExternalIntercostal,
   InternalIntercostal,
   ParasternalIntercostal,
+  Mediastinum,   // the soft tissue between the lungs: closes the pleural cavities medially
+  Endothoracic,  // the soft tissue between the pleural layer and the ribs: closes them outwards
 };
 
 // side: +1 left, -1 right, 0 none. index: rib / interspace / vertebra number (T1..T12 = 1..12,
@@ -41,7 +43,7 @@ struct LabelInfo {
 
 inline constexpr std::uint8_t kBackground = 0, kSoftTissue = 1, kAbdomen = 2, kHeart = 3, kLungLeft = 4, kLungRight = 5,
                               kPleuraLeft = 6, kPleuraRight = 7, kSternum = 8, kCentralTendon = 9, kDiaphragmCostal = 10,
-                              kDiaphragmCrural = 11;
+                              kDiaphragmCrural = 11, kMediastinum = 12, kEndothoracic = 13;
 
 std::uint8_t vertebra(int index);   // 1..17 (T1..L5) -> 20..36
 std::uint8_t rib(int side, int k);  // 1..12: left 40..51, right 52..63

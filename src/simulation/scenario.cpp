@@ -73,9 +73,9 @@ double positive(const YamlDocument& doc, const YAML::Node& n, const std::string&
 MaterialSpec read_material(const YamlDocument& doc, const YAML::Node& key, const YAML::Node& n) {
   MaterialSpec m;
   m.group = doc.as_string(key, "material group");
-  static const std::vector<std::string> groups = {"bone", "cartilage", "tendon", "intercostal_muscle", "diaphragm_muscle", "lung", "pleura", "heart", "abdomen", "soft_tissue"};
+  static const std::vector<std::string> groups = {"bone", "cartilage", "tendon", "intercostal_muscle", "diaphragm_muscle", "lung", "pleura", "heart", "abdomen", "soft_tissue", "mediastinum", "endothoracic"};
   if (std::find(groups.begin(), groups.end(), m.group) == groups.end())
-    doc.fail(key, "unknown material group '" + m.group + "' (bone, cartilage, tendon, intercostal_muscle, diaphragm_muscle, lung, pleura, heart, abdomen, soft_tissue)");
+    doc.fail(key, "unknown material group '" + m.group + "' (bone, cartilage, tendon, intercostal_muscle, diaphragm_muscle, lung, pleura, heart, abdomen, soft_tissue, mediastinum, endothoracic)");
   const std::string what = "materials." + m.group;
   doc.require_map(n, what);
   const std::string law = doc.as_string(doc.required(n, "law", what), what + ".law");

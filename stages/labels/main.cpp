@@ -42,6 +42,8 @@ CompletionParams to_params(const nlohmann::json& j) {
   p.internal_dorsal_limit = j["internal_dorsal_limit"];
   p.build_missing_cartilage = j["build_missing_cartilage"];
   p.cartilage_radius = j["cartilage_radius"];
+  p.mediastinum = j["mediastinum"];
+  p.endothoracic_depth = j["endothoracic_depth"];
   return p;
 }
 

@@ -7,7 +7,7 @@ const StageSpec& labels_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "labels",
-      .version = "3",
+      .version = "4",
       .summary = "import a thorax segmentation into Pneuma's label schema and build what CT cannot see "
                  "(intercostal layers, diaphragm, central tendon, pleural layer, abdomen)",
       .inputs =
@@ -48,6 +48,8 @@ const StageSpec& labels_stage_spec() {
               {.name = "internal_dorsal_limit", .type = T::Number, .default_json = "45", .help = "internal layers start this far from the vertebrae (mm)", .min = 0, .max = 150},
               {.name = "build_missing_cartilage", .type = T::Bool, .default_json = "true", .help = "build costal cartilage where a rib has none"},
               {.name = "cartilage_radius", .type = T::Number, .default_json = "4", .help = "radius of built cartilage (mm)", .min = 1, .max = 10},
+              {.name = "mediastinum", .type = T::Bool, .default_json = "true", .help = "label the soft tissue between the lungs (inside the convex hull of lungs, pleura and heart, ventral of the vertebrae) as mediastinum"},
+              {.name = "endothoracic_depth", .type = T::Number, .default_json = "10", .help = "soft tissue within this distance of a pleural layer (outside the mediastinum) becomes endothoracic: the chest wall's inner lining (mm; 0: none)", .min = 0, .max = 50},
           },
   };
   return spec;

@@ -38,7 +38,7 @@ void write_pictures(const meshing::TetMesh& m, const fs::path& dir) {
   const auto wall = [](int l) {
     const auto d = schema::describe(static_cast<std::uint8_t>(l));
     using T = schema::Tissue;
-    return l != 0 && d && d->tissue != T::SoftTissue && d->tissue != T::Abdomen && d->tissue != T::Lung && d->tissue != T::Pleura &&
+    return l != 0 && d && d->tissue != T::SoftTissue && d->tissue != T::Mediastinum && d->tissue != T::Endothoracic && d->tissue != T::Abdomen && d->tissue != T::Lung && d->tissue != T::Pleura &&
            d->tissue != T::Heart;
   };
   const render::Camera front{{0, -1, 0}, {0, 0, 1}}, left{{1, 0, 0}, {0, 0, 1}};

@@ -29,7 +29,7 @@ const StageSpec& mesh_stage_spec() {
               {.name = "cell_radius_edge_ratio", .type = T::Number, .default_json = "3", .help = "upper bound of the radius-edge ratio", .min = 2, .max = 10},
               {.name = "cell_size", .type = T::Number, .default_json = "12", .help = "default tetrahedron size (mm)", .min = 0.2, .max = 100},
               {.name = "cell_size_by_group", .type = T::Any,
-               .default_json = R"({"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.5, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12})",
+               .default_json = R"({"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.5, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12, "mediastinum": 10, "endothoracic": 12})",
                .help = "tetrahedron size per material group (mm)"},
               {.name = "size_scale", .type = T::Number, .default_json = "1", .help = "multiplies every size (< 1: finer)", .min = 0.05, .max = 20},
               {.name = "exude", .type = T::Bool, .default_json = "false", .help = "remove slivers by exudation (not reproducible run to run: off by default)"},

@@ -159,7 +159,33 @@ TEST_F(FibresPhantom, ExternalAndInternalCrossAtALargeAngle) {
   }
   ASSERT_GT(n, 50);
   std::cout << "external/internal crossing angle, mean over " << n << " patches: " << sum / n << " deg\n";
+  // The same at each place: every internal element against the nearest external element of its
+  // side and interspace (centroids). The patch means above compare regions that differ (the
+  // internal layer starts at the rib angles, the external at the tubercles, so a dorsal patch's
+  // external mean includes the sheet's sharpest curvature, beside the spine).
+  const auto centroid = [&](std::size_t t) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int v : mesh_->tets[t]) c += mesh_->points[static_cast<std::size_t>(v)] / 4;
+    return c;
+  };
+  double local_sum = 0;
+  int local_n = 0;
+  for (std::size_t t = 0; t < m.muscle.size(); ++t) {
+    if (m.muscle[t] != Muscle::Internal) continue;
+    const Eigen::Vector3d c = centroid(t);
+    double best = 1e300;
+    std::size_t nearest = t;
+    for (std::size_t e = 0; e < m.muscle.size(); ++e)
+      if (m.muscle[e] == Muscle::External && m.side[e] == m.side[t] && m.interspace[e] == m.interspace[t])
+        if (const double d = (centroid(e) - c).squaredNorm(); d < best) best = d, nearest = e;
+    if (nearest == t) continue;
+    local_sum += std::acos(std::min(1.0, std::abs(m.fibre[t].dot(m.fibre[nearest])))) * kDeg;
+    ++local_n;
+  }
+  ASSERT_GT(local_n, 1000);
+  std::cout << "external/internal crossing angle, nearest pairs: " << local_sum / local_n << " deg over " << local_n << " internal elements\n";
   EXPECT_GT(sum / n, 60.0);
+  EXPECT_GT(local_sum / local_n, 65.0);  // 70 by construction (55 deg each side of the across direction), less where the frames bend
 }
 
 // Radial: along the direction from the tendon's centroid, within the sheet. The sheet's normal

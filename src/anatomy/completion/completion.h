@@ -31,6 +31,8 @@ struct CompletionParams {
   double internal_dorsal_limit = 45;    // mm from the vertebrae: internal layers start at the rib angles
   bool build_missing_cartilage = true;
   double cartilage_radius = 4;          // mm, for cartilage built where missing
+  bool mediastinum = true;              // label the soft tissue between the lungs as mediastinum
+  double endothoracic_depth = 10;       // mm: soft tissue this near a pleural layer becomes endothoracic (0: none)
 };
 
 // The ribs of a map that gave all ribs one label: split by connected components, side by
@@ -51,5 +53,9 @@ nlohmann::json add_diaphragm_and_abdomen(LabelVolume& labels, const std::vector<
 nlohmann::json add_intercostals(LabelVolume& labels, const std::vector<char>& body, const CompletionParams& p);
 // Remaining body voxels become soft tissue.
 void fill_soft_tissue(LabelVolume& labels, const std::vector<char>& body);
+// The soft tissue between the pleural cavities becomes mediastinum, and the soft tissue within
+// endothoracic_depth of a pleural layer outside it endothoracic (mediastinum.cpp); volumes and
+// what the pleural layers face.
+nlohmann::json add_mediastinum(LabelVolume& labels, const CompletionParams& p);
 
 }  // namespace pneuma::completion

@@ -180,6 +180,8 @@ LabelsResult build_tissue_labels(const Volume<std::int32_t>& seg, const Volume<f
   log::info("diaphragm and abdomen");
   const nlohmann::json dia = add_diaphragm_and_abdomen(labels, body, p);
   fill_soft_tissue(labels, body);
+  nlohmann::json mediastinum = nlohmann::json::object();
+  if (p.mediastinum || p.endothoracic_depth > 0) mediastinum = add_mediastinum(labels, p);
 
   r.missing = missing_structures(labels);
   if (!r.missing.empty() && !opt.allow_partial) {
@@ -208,6 +210,7 @@ LabelsResult build_tissue_labels(const Volume<std::int32_t>& seg, const Volume<f
   r.report["notes"] = notes;
   r.report["intercostals"] = ic;
   r.report["diaphragm"] = dia;
+  r.report["mediastinum"] = mediastinum;
   r.report["checks"] = check_tissue_labels(labels);
   r.tissue = std::move(labels);
   return r;

@@ -28,7 +28,7 @@ bool diaphragm(int l) { return is(l, T::DiaphragmCostal) || is(l, T::DiaphragmCr
 bool dome(int l) { return is(l, T::DiaphragmCostal) || is(l, T::CentralTendon); }  // not the crura, which run up the spine
 bool chest_wall(int l) {
   return is(l, T::Rib) || is(l, T::CostalCartilage) || is(l, T::ExternalIntercostal) || is(l, T::InternalIntercostal) ||
-         is(l, T::SoftTissue);
+         is(l, T::SoftTissue) || is(l, T::Endothoracic);
 }
 
 json faces(const meshing::TetMesh& m, const std::function<bool(int, int)>& pick) {
