@@ -38,6 +38,7 @@ void render_line_chart(const LineChart& chart, const std::filesystem::path& png)
   vtkNew<vtkContextView> view;
   view->GetRenderer()->SetBackground(1, 1, 1);
   view->GetRenderWindow()->SetOffScreenRendering(1);
+  if (void* display = shared_x_display()) view->GetRenderWindow()->SetDisplayId(display);
   view->GetRenderWindow()->SetSize(chart.width, chart.height);
   vtkNew<vtkChartXY> xy;
   view->GetScene()->AddItem(xy);

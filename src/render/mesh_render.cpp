@@ -50,6 +50,7 @@ void show_coloured(vtkPolyData* poly, const Palette& palette, const std::vector<
   renderer->AddActor(actor);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
+  if (void* display = shared_x_display()) window->SetDisplayId(display);
   window->AddRenderer(renderer);
   window->SetSize(width, height);
   snapshot_views(renderer, window, centre, views, 1.2);
@@ -169,6 +170,7 @@ void render_fibre_glyphs(const MeshView& m, const std::function<bool(int)>& cont
   renderer->AddActor(actor);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
+  if (void* display = shared_x_display()) window->SetDisplayId(display);
   window->AddRenderer(renderer);
   window->SetSize(width, height);
   snapshot_views(renderer, window, 0.5 * (lo + hi), views, 1.2);

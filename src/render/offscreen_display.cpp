@@ -88,6 +88,8 @@ bool start_xvfb(const char* xvfb, int number, std::string& why_not) {
 
 }  // namespace
 
+void* shared_x_display() { return g_held; }
+
 bool ensure_display(std::string& why_not) {
   if (const char* d = std::getenv("DISPLAY"); d && *d) return true;
   if (g_xvfb > 0) return true;

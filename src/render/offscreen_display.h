@@ -9,4 +9,10 @@ namespace pneuma::render {
 // be started (for example when xvfb is not installed).
 bool ensure_display(std::string& why_not);
 
+// The connection to the private Xvfb (an X11 Display*), or null when $DISPLAY came from the
+// user. Every render window uses it instead of opening its own: each connection a window
+// opens and closes loads and unloads Mesa's driver, whose small allocations LeakSanitizer
+// then reports from an unloaded ("unknown") module.
+void* shared_x_display();
+
 }  // namespace pneuma::render

@@ -72,6 +72,7 @@ void render_label_surfaces(const LabelVolume& labels, const std::vector<SurfaceG
   }
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
+  if (void* display = shared_x_display()) window->SetDisplayId(display);
   window->AddRenderer(renderer);
   window->SetSize(width, height);
   const Eigen::Vector3d centre = g.origin + 0.5 * Eigen::Vector3d((g.size[0] - 1) * g.spacing.x(), (g.size[1] - 1) * g.spacing.y(),
