@@ -1,5 +1,7 @@
 #include "render/offscreen_display.h"
 
+#include <dlfcn.h>
+
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -89,6 +91,21 @@ bool start_xvfb(const char* xvfb, int number, std::string& why_not) {
 }  // namespace
 
 void* shared_x_display() { return g_held; }
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer: Mesa unloads its software driver before the process's leak check
+// runs, so the driver's own small allocations are reported from an "unknown module" and fail
+// every stage that renders. Loading the driver first with RTLD_NODELETE keeps it mapped.
+namespace {
+[[maybe_unused]] const bool g_driver_pinned = [] {
+  return ::dlopen("/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", RTLD_NOW | RTLD_NODELETE) != nullptr;
+}();
+}  // namespace
+
+// VTK 9.1's vtkGeometryFilter leaks a 1-byte array per unstructured grid it characterises
+// (vtkGeometryFilterHelper::CharacterizeUnstructuredGrid). LeakSanitizer reads this hook.
+extern "C" const char* __lsan_default_suppressions() { return "leak:vtkGeometryFilterHelper::CharacterizeUnstructuredGrid\n"; }
+#endif
 
 bool ensure_display(std::string& why_not) {
   if (const char* d = std::getenv("DISPLAY"); d && *d) return true;
