@@ -1,11 +1,10 @@
 #include "anatomy/landmarks_file.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 
 namespace pneuma {
@@ -157,11 +156,7 @@ nlohmann::json parse_landmarks(const std::string& text, std::size_t node_count, 
 }
 
 nlohmann::json read_landmarks(const std::filesystem::path& file, std::size_t node_count) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_landmarks(text.str(), node_count, file.string());
+  return parse_landmarks(read_file(file), node_count, file.string());
 }
 
 }  // namespace pneuma

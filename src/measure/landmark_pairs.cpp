@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/atomic_output.h"
 #include "core/error.h"
 
 namespace pneuma::measure {
@@ -38,18 +38,10 @@ double number(const std::string& text, const std::string& file, std::size_t line
   return v;
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open the landmark file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 std::vector<Eigen::Vector3d> read_dirlab_points(const fs::path& file, const Eigen::Vector3d& spacing) {
-  return parse_dirlab_points(read_text(file), file.string(), spacing);
+  return parse_dirlab_points(read_file(file), file.string(), spacing);
 }
 
 std::vector<Eigen::Vector3d> parse_dirlab_points(const std::string& text, const std::string& file, const Eigen::Vector3d& spacing) {
@@ -75,7 +67,7 @@ std::vector<Eigen::Vector3d> parse_dirlab_points(const std::string& text, const 
   return pts;
 }
 
-LandmarkPairs read_landmark_csv(const fs::path& file) { return parse_landmark_csv(read_text(file), file.string()); }
+LandmarkPairs read_landmark_csv(const fs::path& file) { return parse_landmark_csv(read_file(file), file.string()); }
 
 LandmarkPairs parse_landmark_csv(const std::string& text, const std::string& file) {
   std::istringstream in(text);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "anatomy/completion/completion.h"
+#include "anatomy/completion/volume_ops.h"
 #include "core/distance_transform.h"
 #include "anatomy/label_schema.h"
 
@@ -66,13 +67,12 @@ nlohmann::json pleura_outer_faces(const LabelVolume& labels) {
   const Grid& g = labels.grid;
   std::map<std::string, std::size_t> by_tissue;
   std::size_t total = 0;
-  const int step[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (int k = 0; k < g.size[2]; ++k)
     for (int j = 0; j < g.size[1]; ++j)
       for (int i = 0; i < g.size[0]; ++i) {
         const std::uint8_t l = labels.data[g.index(i, j, k)];
         if (l != schema::kPleuraLeft && l != schema::kPleuraRight) continue;
-        for (const auto& d : step) {
+        for (const auto& d : kFaces) {
           const int a = i + d[0], b = j + d[1], c = k + d[2];
           const std::uint8_t n = g.contains(a, b, c) ? labels.data[g.index(a, b, c)] : schema::kBackground;
           if (schema::is_lung(n) || n == schema::kPleuraLeft || n == schema::kPleuraRight) continue;
