@@ -64,6 +64,33 @@ steps:
       landmarks: fibres/landmarks.json
       pictures: fibres/pictures
 
+  # The breathing model: the same labels meshed coarser (size_scale 1.3), the intercostal sheets
+  # a little less (2.2 x 1.3 = 2.9 mm), so that every layer is meshed and every gate passes. The
+  # porous lungs make a breathing solve's factorisations about ten times those of the chapter-2
+  # rib cage; at size_scale 1 the 5 s cycle takes over an hour on 2 cores (docs/breathing.md).
+  mesh_breathing:
+    stage: mesh
+    inputs:
+      tissue: "${labels.tissue}"
+      labels: "${labels.labels}"
+    outputs:
+      mesh: breathing/model/mesh.vtu
+      surfaces: breathing/model/surfaces.vtp
+      report: breathing/model/mesh_report.json
+    params:
+      size_scale: 1.3
+      cell_size_by_group: {bone: 4.5, cartilage: 3, tendon: 3, intercostal_muscle: 2.2, diaphragm_muscle: 3, lung: 12, heart: 9, abdomen: 15, soft_tissue: 12, mediastinum: 10, endothoracic: 12}
+
+  fibres_breathing:
+    stage: fibres
+    inputs:
+      mesh: "${mesh_breathing.mesh}"
+      tissue: "${labels.tissue}"
+      activation: config/activation_thesis.yaml
+    outputs:
+      model: breathing/model/model.vtu
+      landmarks: breathing/model/landmarks.json
+
   # The case's 4D-CT registered to its reference phase (ITK diffeomorphic demons, docs/measure.md);
   # on the sample, the phantom's ground-truth fields say how far off the registration is.
   register_fourdct:
@@ -104,8 +131,8 @@ steps:
     params:
       name: phantom ground truth
 
-  # The simulated motion measured the same way: all inspiratory intercostals (chapter 2), the
-  # sample's breathing solve until the closed pleural cavity lands (docs/breathing.md).
+  # The simulated motion measured the same way: all inspiratory intercostals (chapter 2; in the
+  # target `intercostal`) ...
   measure_all_inspiratory:
     stage: measure
     inputs:
@@ -119,20 +146,35 @@ steps:
     params:
       name: "simulation: inspiratory intercostals"
 
+  # ... and the quiet-breathing cycle with porous lungs (thesis chapter 4): lung volume, air in,
+  # alveolar and pleural pressure besides the rib and diaphragm motion.
+  measure_quiet_breathing:
+    stage: measure
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      results: "${solve_quiet_breathing.results}"
+      probes: "${solve_quiet_breathing.probes}"
+    outputs:
+      metrics: measure/quiet_breathing/metrics.json
+      tables: measure/quiet_breathing/tables
+    params:
+      name: "simulation: quiet breathing"
+
   # The validation report: every motion against the literature's targets
   # (config/validation_targets.yaml, docs/report.md). Opens offline in any browser.
   report:
     stage: report
     inputs:
       metrics:
-        - "${measure_all_inspiratory.metrics}"
+        - "${measure_quiet_breathing.metrics}"
         - "${measure_fourdct.metrics}"
         - "${measure_phantom_truth.metrics}"
       targets: config/validation_targets.yaml
       registration:
         - "${register_fourdct.report}"
       pictures:
-        - "${solve_all_inspiratory.pictures}"
+        - "${solve_quiet_breathing.pictures}"
     outputs:
       report: report.html
       summary: report.json
@@ -211,14 +253,14 @@ steps:
       log: intercostal/all_expiratory/solver_log.json
       pictures: intercostal/all_expiratory/pictures
 
-  # Thesis chapter 4 on the sample model (config/scenarios/, docs/breathing.md): the 5 s quiet
-  # breathing cycle with porous lungs, the airways open as in the thesis and behind a lumped
-  # airway resistance. Each takes about an hour on 2 cores.
+  # Thesis chapter 4 on the breathing model (config/scenarios/, docs/breathing.md): the 5 s quiet
+  # breathing cycle with porous lungs, the airways open as in the thesis (in the main job: the
+  # report's simulation) and behind a lumped airway resistance (target `breathing`).
   solve_quiet_breathing:
     stage: solve
     inputs:
-      model: "${fibres.model}"
-      landmarks: "${fibres.landmarks}"
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
       scenario: config/scenarios/ch4_quiet_breathing.yaml
     outputs:
       results: breathing/quiet/results
@@ -229,8 +271,8 @@ steps:
   solve_quiet_breathing_resistance:
     stage: solve
     inputs:
-      model: "${fibres.model}"
-      landmarks: "${fibres.landmarks}"
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
       scenario: config/scenarios/ch4_quiet_breathing_resistance.yaml
     outputs:
       results: breathing/quiet_resistance/results
@@ -443,7 +485,7 @@ steps:
       plots: intercostal/fragments/plots
 
 targets:
-  intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
+  intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, measure_all_inspiratory, solve_all_expiratory]
   breathing: [solve_quiet_breathing, solve_quiet_breathing_resistance]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 

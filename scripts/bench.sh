@@ -11,6 +11,13 @@ bin="$build/bin"
 results="$build/bench-results"
 data="$build/bench-data"
 mkdir -p "$results" "$data"
+# The cached inputs (labels, meshes, models) belong to the stage versions that made them: a new
+# version of any stage starts the cache afresh, so a benchmark never runs on stale inputs.
+versions="$("$bin/pneuma" stages | awk '{print $1, $3}')"
+if [ "$(cat "$data/stage_versions.txt" 2>/dev/null)" != "$versions" ]; then
+  rm -rf "${data:?}"/*
+  printf '%s\n' "$versions" > "$data/stage_versions.txt"
+fi
 names=("$@")
 [ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve solve_scaling cooks register)
 # the sample model at a mesh size_scale: tissue labels, mesh, fibres under $data/scale_<s>/
@@ -116,16 +123,26 @@ print(f"time ~ unknowns^{out['exponent_wall']:.2f}; factorisation per iteration 
 PY
       ;;
     breathing)
-      # thesis chapter 4 on the sample model (size_scale PNEUMA_BREATHING_SCALE, default 1, the
-      # thesis's scale): the 5 s quiet-breathing cycle with porous lungs; goal <= 10 min
-      s="${PNEUMA_BREATHING_SCALE:-1}"
-      sample_model "$s"
-      rm -rf "$data/scale_$s/breathing"
+      # thesis chapter 4: the 5 s quiet-breathing cycle with porous lungs on the main job's
+      # breathing model (pipeline.yaml's mesh_breathing: size_scale 1.3, intercostal sheets 2.2 x
+      # 1.3 mm; PNEUMA_BREATHING_SCALE=1 meshes at the thesis's scale instead); goal <= 10 min
+      s="${PNEUMA_BREATHING_SCALE:-1.3}"
+      dir="$data/breathing_scale_$s"
+      mkdir -p "$dir"
+      [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+        --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+      sizes=()
+      [ "$s" = 1.3 ] && sizes=(--set 'cell_size_by_group={"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.2, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12, "mediastinum": 10, "endothoracic": 12}')
+      [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
+        --surfaces "$dir/surfaces.vtp" --set size_scale="$s" "${sizes[@]}" -q
+      [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
+        --landmarks "$dir/landmarks.json" -q
+      rm -rf "$dir/solve"
       "$bin/bench_run_timed" --name "breathing_scale_$s" --repeats 1 --goal 600 --json "$results/breathing_scale_$s.json" -- \
-        "$bin/pneuma-solve" --model "$data/scale_$s/model.vtu" --landmarks "$data/scale_$s/landmarks.json" \
-        --scenario "$root/config/scenarios/ch4_quiet_breathing.yaml" --results "$data/scale_$s/breathing/results" \
-        --probes "$data/scale_$s/breathing/probes.csv" --log "$data/scale_$s/breathing/solver_log.json" -q
-      /usr/bin/python3 "$root/scripts/solve_split.py" "$data/scale_$s/breathing/solver_log.json" "$results/breathing_split_scale_$s.json"
+        "$bin/pneuma-solve" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
+        --scenario "$root/config/scenarios/ch4_quiet_breathing.yaml" --results "$dir/solve/results" \
+        --probes "$dir/solve/probes.csv" --log "$dir/solve/solver_log.json" -q
+      /usr/bin/python3 "$root/scripts/solve_split.py" "$dir/solve/solver_log.json" "$results/breathing_split_scale_$s.json"
       ;;
     register)
       # the sample 4D-CT (10 phases, 3 mm) registered to phase 00 with the stage's defaults;

@@ -88,6 +88,7 @@ pneuma_test(test_verification
 target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mechanics
   SOURCES unit/mechanics/materials_test.cpp unit/mechanics/tissue_element_test.cpp unit/mechanics/contact_gap_test.cpp
+    unit/mechanics/krylov_reuse_solver_test.cpp
   LIBS pneuma_mechanics)
 target_include_directories(test_mechanics PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mesh_stage

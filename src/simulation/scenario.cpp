@@ -337,7 +337,8 @@ Scenario read_scenario(const YamlDocument& doc) {
   }
   if (const YAML::Node v = root["solver"]) {
     doc.require_map(v, "solver");
-    doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search", "reuse_tangent_below"}, "solver");
+    doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search", "reuse_tangent_below", "reuse_factors",
+                       "krylov_tolerance", "krylov_max_iterations", "refactorise_above"}, "solver");
     if (v["linear"]) s.linear = [&] {
       try {
         return mechanics::parse_linear_solver(doc.as_string(v["linear"], "solver.linear"), doc.where(v["linear"]) + ": solver.linear");
@@ -354,6 +355,20 @@ Scenario read_scenario(const YamlDocument& doc) {
       s.newton.reuse_tangent_below = doc.as_number(v["reuse_tangent_below"], "solver.reuse_tangent_below");
       if (!(s.newton.reuse_tangent_below >= 0 && s.newton.reuse_tangent_below < 1))
         doc.fail(v["reuse_tangent_below"], "solver.reuse_tangent_below must be in [0, 1) (0: a fresh tangent every iteration)");
+    }
+    if (v["reuse_factors"] && !(v["reuse_factors"].IsScalar() && v["reuse_factors"].Scalar() == "auto"))
+      s.reuse_factors = doc.as_bool(v["reuse_factors"], "solver.reuse_factors (true, false or auto)");
+    if (v["krylov_tolerance"]) {
+      s.krylov.tolerance = positive(doc, v["krylov_tolerance"], "solver.krylov_tolerance");
+      if (s.krylov.tolerance >= 1e-3) doc.fail(v["krylov_tolerance"], "solver.krylov_tolerance must be below 1e-3 (relative residual of each linear solve)");
+    }
+    if (v["krylov_max_iterations"]) {
+      s.krylov.max_iterations = static_cast<int>(doc.as_integer(v["krylov_max_iterations"], "solver.krylov_max_iterations"));
+      if (s.krylov.max_iterations < 1 || s.krylov.max_iterations > 500) doc.fail(v["krylov_max_iterations"], "solver.krylov_max_iterations must be in [1, 500]");
+    }
+    if (v["refactorise_above"]) {
+      s.krylov.refactorise_above = static_cast<int>(doc.as_integer(v["refactorise_above"], "solver.refactorise_above"));
+      if (s.krylov.refactorise_above < 0) doc.fail(v["refactorise_above"], "solver.refactorise_above must be >= 0 (GMRES iterations)");
     }
   }
   if (const YAML::Node o = root["outputs"]) {

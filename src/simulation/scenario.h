@@ -12,6 +12,7 @@
 #include "io/yaml_reader.h"
 #include "mechanics/elements/tissue_element.h"
 #include "mechanics/physics/curve.h"
+#include "mechanics/solver/krylov_reuse_solver.h"
 #include "mechanics/solver/linear_solver.h"
 #include "mechanics/solver/newton.h"
 #include "mechanics/solver/time_stepper.h"
@@ -89,6 +90,11 @@ struct Scenario {
   mechanics::TimeSettings time;
   mechanics::NewtonSettings newton;
   mechanics::LinearSolverKind linear = mechanics::LinearSolverKind::Automatic;
+  // keep the factors across iterations and steps and solve each tangent by GMRES on them
+  // (krylov_reuse_solver.h); false: factorise every tangent; unset (auto): with porous tissue,
+  // whose factorisations cost a hundred solves or more (docs/solve.md)
+  std::optional<bool> reuse_factors;
+  mechanics::KrylovSettings krylov;
   std::vector<std::string> probes;  // landmark points: point_a, rib_left_5_lateral, left_dome_apex, ...
 };
 

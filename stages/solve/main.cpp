@@ -1,4 +1,5 @@
 // pneuma-solve: see stages/solve/spec.cpp and docs/solve.md.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -121,7 +122,10 @@ void run(StageContext& ctx) {
   MechanicsProblem pb(std::move(built.fe));  // built.fe is pb.model() from here
   log::info("{}: {} nodes, {} elements ({} colours), {} unknowns ({} pressure)", sc.name.empty() ? "scenario" : sc.name, pb.model().points.size(),
             pb.model().tets.size(), pb.colours(), pb.unknowns(), pb.pressure_nodes());
-  auto solver = make_linear_solver(sc.linear, pb.symmetric() && !pb.has_pressure());
+  std::unique_ptr<LinearSolver> solver = make_linear_solver(sc.linear, pb.symmetric() && !pb.has_pressure());
+  const bool porous = std::any_of(pb.model().laws.begin(), pb.model().laws.end(), [](const ElementLaw& l) { return l.volumetric == Volumetric::Biphasic; });
+  const bool reuse_factors = sc.reuse_factors.value_or(porous);
+  if (reuse_factors) solver = std::make_unique<KrylovReuseSolver>(std::move(solver), sc.krylov);
   log::info("linear solver: {}", solver->name());
 
   const fs::path results = ctx.output("results");
@@ -145,8 +149,9 @@ void run(StageContext& ctx) {
   nlohmann::json steps = nlohmann::json::array();
   StepCallbacks cb;
   cb.iteration = [&](double t, double dt, const NewtonIteration& it) {
-    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}{}", t, dt, it.iteration, it.residual_u,
-              it.residual_p, it.increment, it.step, it.fresh_tangent ? "" : " (last tangent)");
+    log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}{}{}", t, dt, it.iteration, it.residual_u,
+              it.residual_p, it.increment, it.step, it.fresh_tangent ? "" : " (last tangent)",
+              it.linear_iterations ? fmt::format(", GMRES {}", it.linear_iterations) : "");
   };
   cb.cutback = [&](double t, double dt, const std::string& why) { log::warn("step to t {:.4g} s (dt {:.3g}) failed, cutting back: {}", t, dt, why); };
   cb.converged = [&](const StepRecord& r, const MechanicsState& s, bool output) {
@@ -159,7 +164,7 @@ void run(StageContext& ctx) {
     if (breathing.active()) breathing_rows.emplace_back(r.time, b);
     probe_row(r.time, r.step, s, b);
     nlohmann::json its = nlohmann::json::array();
-    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}});
+    for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}, {"gmres_iterations", it.linear_iterations}});
     steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
     if (output) {
       const std::string name = fmt::format("step_{:04d}.vtu", r.step);
@@ -180,6 +185,7 @@ void run(StageContext& ctx) {
                         {"linear_solver", solver->name()},
                         {"time_split_s", {{"assembly", run.newton_times.assembly_s}, {"analyse", lt.analyse_s}, {"factorisation", lt.factorise_s}, {"solve", lt.solve_s}, {"total", total}}},
                         {"factorisations", lt.factorisations},
+                        {"krylov", {{"time_s", lt.krylov_s}, {"iterations", lt.krylov_iterations}, {"gave_up", lt.krylov_failures}}},
                         {"newton_iterations", std::accumulate(steps.begin(), steps.end(), 0, [](int n, const nlohmann::json& st) { return n + static_cast<int>(st["iterations"].size()); })},
                         {"steps", steps}};
   std::string failure = run.failure;
@@ -225,8 +231,9 @@ void run(StageContext& ctx) {
     write_pictures(built, pb, state, ctx.output("pictures"));
     if (breathing.active()) write_breathing_charts(breathing_rows, breathing.has_lungs(), breathing.has_pleura(), ctx.output("pictures"));
   }
-  log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
-            lt.factorisations, lt.solve_s, total);
+  log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s{}, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
+            lt.factorisations, lt.solve_s,
+            reuse_factors ? fmt::format(" (GMRES on the kept factors: {} iterations, {:.1f} s)", lt.krylov_iterations, lt.krylov_s) : "", total);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <map>
 
 #include "mechanics/assembly/mechanics_problem.h"
+#include "mechanics/solver/krylov_reuse_solver.h"
 #include "mechanics/solver/time_stepper.h"
 #include "solve_helpers.h"
 #include "structured_mesh.h"
@@ -89,13 +90,15 @@ struct Recorded {
   std::map<double, MechanicsState> at;  // output time -> state
   double outflow = 0;                   // fluid volume that left, mm^3
   SolveRun run;
+  LinearSolverTimes solver_times;
 };
 
-Recorded run(const MechanicsProblem& pb, TimeSettings time, NewtonSettings newton = {}) {
+Recorded run(const MechanicsProblem& pb, TimeSettings time, NewtonSettings newton = {}, bool reuse_factors = false) {
   Recorded rec;
   MechanicsState s = pb.initial_state();
   MechanicsState last = s;
-  auto solver = make_linear_solver(LinearSolverKind::Umfpack, false);
+  std::unique_ptr<LinearSolver> solver = make_linear_solver(LinearSolverKind::Umfpack, false);
+  if (reuse_factors) solver = std::make_unique<KrylovReuseSolver>(std::move(solver), KrylovSettings{});
   StepCallbacks cb;
   cb.converged = [&](const StepRecord& step, const MechanicsState& now, bool output) {
     for (int k = 0; k < static_cast<int>(pb.model().outlets.size()); ++k) rec.outflow += pb.outlet_outflow(now, StepTime(step.time, step.dt, &last), k);
@@ -103,6 +106,7 @@ Recorded run(const MechanicsProblem& pb, TimeSettings time, NewtonSettings newto
     if (output) rec.at[step.time] = now;
   };
   rec.run = run_time_steps(pb, s, *solver, time, newton, cb);
+  rec.solver_times = solver->times();
   return rec;
 }
 
@@ -167,6 +171,39 @@ TEST(Biphasic, TerzaghiConsolidationMatchesTheAnalyticSeries) {
   std::printf("Terzaghi, %d elements over the height: max |p - p_exact| / P = %.4f, max |u - u_exact| / u_final = %.4f\n", nz, worst_p, worst_u);
   EXPECT_LT(worst_p, 0.02);
   EXPECT_LT(worst_u, 0.02);
+}
+
+// The factors kept across steps (KrylovReuseSolver, the stage's default): over a consolidation
+// whose time step grows 50-fold, GMRES on the kept factors gives the direct solver's pressures
+// and settlement to the Krylov tolerance's order, in the same Newton iterations, with a
+// fraction of the factorisations.
+TEST(Biphasic, KeptFactorsGiveTheDirectSolversConsolidation) {
+  const double mu = 0.3, lambda = 0.5, k = 1.0, H = 10, P = 1e-4;
+  const double tc = H * H / (k * (lambda + 2 * mu)), dt0 = 1e-4 * tc;
+  Column col = confined_column(20, H, porous_law(mu, lambda, k), P, dt0);
+  const MechanicsProblem pb(col.model);
+  TimeSettings time;
+  time.end_time = 0.5 * tc;
+  time.initial_step = dt0;
+  time.max_step = 0.005 * tc;
+  time.growth = 1.2;
+  time.easy_iterations = 10;
+  for (double x : {0.01, 0.1, 0.5}) time.output_times.push_back(x * tc);
+  const Recorded direct = run(pb, time), kept = run(pb, time, {}, true);
+  ASSERT_TRUE(direct.run.completed) << direct.run.failure;
+  ASSERT_TRUE(kept.run.completed) << kept.run.failure;
+  double worst = 0;
+  for (const auto& [t, s] : direct.at) {
+    const MechanicsState& r = kept.at.at(t);
+    worst = std::max(worst, (s.p - r.p).cwiseAbs().maxCoeff() / P);
+    worst = std::max(worst, (s.u - r.u).cwiseAbs().maxCoeff() / (P * H / (lambda + 2 * mu)));
+  }
+  std::printf("kept factors: %d factorisations (direct: %d), %d GMRES iterations, largest difference %.2e (of P, of the final settlement)\n",
+              kept.solver_times.factorisations, direct.solver_times.factorisations, kept.solver_times.krylov_iterations, worst);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(kept.run.steps.size(), direct.run.steps.size()) << "the same steps";
+  EXPECT_LT(kept.solver_times.factorisations * 4, direct.solver_times.factorisations) << "the point: far fewer factorisations";
+  EXPECT_GT(kept.solver_times.krylov_iterations, 0);
 }
 
 // Load applied in a step of 1e-6 of the consolidation time: the undrained limit, in which the

@@ -46,9 +46,42 @@ Join join_at(const ForceLength& f, int k) {
 }
 }  // namespace
 
+namespace {
+// The end ramp beyond one of the table's ends: the cubic Hermite from the end's value and
+// slope to 0 with zero slope over `width` outward (x0 the end, d = +width above 1.2, -width
+// below 0.6). f, f' and the integral from x0, in the local t = (lambda - x0) / d.
+struct EndRamp {
+  double x0, d, f, s;  // end, signed width, value and slope of the table there
+  bool covers(double l) const { return d > 0 ? l >= x0 && l < x0 + d : l < x0 && l > x0 + d; }
+  double t(double l) const { return (l - x0) / d; }
+  double value(double l) const {
+    const double u = t(l);
+    return f * (2 * u * u * u - 3 * u * u + 1) + d * s * (u * u * u - 2 * u * u + u);
+  }
+  double slope(double l) const {
+    const double u = t(l);
+    return (f * (6 * u * u - 6 * u) + d * s * (3 * u * u - 4 * u + 1)) / d;
+  }
+  double integral_from_end(double l) const {  // int_x0^l, l clamped to the ramp
+    const double u = std::clamp(t(l), 0.0, 1.0);
+    const double u2 = u * u, u3 = u2 * u, u4 = u3 * u;
+    return d * (f * (u4 / 2 - u3 + u) + d * s * (u4 / 4 - 2 * u3 / 3 + u2 / 2));
+  }
+};
+EndRamp low_ramp(const ForceLength& f) { return {kLow, -f.end_ramp, f.slope[0] * kLow + f.intercept[0], f.slope[0]}; }
+EndRamp high_ramp(const ForceLength& f) {
+  const double x = kLow + kSegments * kWidth;
+  return {x, f.end_ramp, f.slope[kSegments - 1] * x + f.intercept[kSegments - 1], f.slope[kSegments - 1]};
+}
+}  // namespace
+
 double ForceLength::value(double l) const {
   const int s = segment(l);
-  if (s < 0) return 0;
+  if (s < 0) {
+    if (end_ramp <= 0) return 0;
+    const EndRamp lo = low_ramp(*this), hi = high_ramp(*this);
+    return lo.covers(l) ? lo.value(l) : hi.covers(l) ? hi.value(l) : 0;
+  }
   double f = slope[static_cast<std::size_t>(s)] * l + intercept[static_cast<std::size_t>(s)];
   const double h = smoothing / 2;
   for (int k = 1; k < kSegments && h > 0; ++k) {
@@ -63,7 +96,11 @@ double ForceLength::value(double l) const {
 
 double ForceLength::slope_at(double l) const {
   const int s = segment(l);
-  if (s < 0) return 0;
+  if (s < 0) {
+    if (end_ramp <= 0) return 0;
+    const EndRamp lo = low_ramp(*this), hi = high_ramp(*this);
+    return lo.covers(l) ? lo.slope(l) : hi.covers(l) ? hi.slope(l) : 0;
+  }
   double d = slope[static_cast<std::size_t>(s)];
   const double h = smoothing / 2;
   for (int k = 1; k < kSegments && h > 0; ++k) {
@@ -89,6 +126,10 @@ double ForceLength::integral(double l) const {
     if (b > a) sum += piece(s, a, b);
   }
   double F = l >= 1 ? sum : -sum;
+  if (end_ramp > 0) {  // beyond the table's ends: the ramps, integrated from the end outwards
+    if (l < kLow) F += low_ramp(*this).integral_from_end(l);
+    if (l > kLow + kSegments * kWidth) F += high_ramp(*this).integral_from_end(l);
+  }
   // plus each join's correction, integrated from below the join
   const double h = smoothing / 2;
   auto correction = [&](const Join& j, double x) {

@@ -3,7 +3,7 @@
 // of the fibre stretch lambda:
 //   passive parallel element, eq. 2.6-2.7 (see PassiveFibreParams for the units of A);
 //   active contractile element, eq. 2.9 (intercostal) and 2.10 (diaphragm): piecewise linear on
-//   0.6 <= lambda < 1.2 (baboon data), 0 outside.
+//   0.6 <= lambda < 1.2 (baboon data), 0 outside (but for the end ramps below).
 // Each comes with its derivative and its integral from 1 to lambda (the strain energies of
 // eq. 2.14-2.15 divided by T0).
 #include <array>
@@ -34,11 +34,19 @@ enum class ForceLengthTable { Intercostal, Diaphragm };
 // the optimum 1.0, where the slope jumps from +3.10 to -2.30 (eq. 2.9): unsmoothed, Newton
 // stalls there at 1e-4 of its first residual on the thorax. With the default 0.01 the curve
 // moves by at most |s2 - s1| h / 4 = 0.007 (at 1.0, intercostal), and only within 0.005 of a
-// breakpoint. The value jumps at 0.6 and 1.2 (the tables' ends) stay as published.
+// breakpoint.
+// The tables' ends jump to 0 (eq. 2.9-2.10: "0 otherwise"), from 0.45 (intercostal) and 0.74
+// (diaphragm) at 1.2, 0.03 and 0.28 at 0.6: a fibre at an end has no equilibrium next to it,
+// and Newton stagnates at the jump's force whatever the step (the sample's breathing cycle
+// stalled at t = 1.57 s, |R| 0.0065 N at every cut-back, with 347 muscle elements beyond 1.15
+// and 13 below 0.7). So each end runs down to 0 over `end_ramp` in stretch, by the cubic that
+// matches the table's value and slope at the end and leaves with zero slope (C1 throughout);
+// inside [0.6, 1.2) the table is untouched.
 struct ForceLength {
   // segment s covers [0.6 + 0.1 s, 0.7 + 0.1 s): f = slope[s] * lambda + intercept[s]
   std::array<double, 6> slope{}, intercept{};
   double smoothing = 0.01;  // width of the parabolic joins, in stretch; 0: the piecewise linear table
+  double end_ramp = 0.1;    // width of the ramps to 0 beyond 0.6 and 1.2, in stretch; 0: the published jumps
   double value(double lambda) const;
   double slope_at(double lambda) const;
   double integral(double lambda) const;  // int_1^lambda f

@@ -21,6 +21,10 @@ enum class LinearSolverKind { Automatic, Cholmod, Umfpack, Umfpack64 };
 struct LinearSolverTimes {
   double analyse_s = 0, factorise_s = 0, solve_s = 0;
   int factorisations = 0;
+  // KrylovReuseSolver only: GMRES's wall time (its preconditioner solves, also in solve_s,
+  // included), its iterations, and the solves it gave up on (then factorised and solved directly)
+  double krylov_s = 0;
+  int krylov_iterations = 0, krylov_failures = 0;
 };
 
 class LinearSolver {
@@ -33,6 +37,8 @@ class LinearSolver {
   // why the last factorise() returned false and what to do, as the back end reports it ("" when
   // it says nothing)
   virtual std::string failure_reason() const { return ""; }
+  // Krylov iterations of the last solve (0 for a direct solve)
+  virtual int last_iterations() const { return 0; }
   const LinearSolverTimes& times() const { return times_; }
 
  protected:

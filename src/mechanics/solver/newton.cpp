@@ -56,8 +56,10 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const S
       return result;
     }
     Eigen::VectorXd dx = solver.solve(-R);
+    const int linear_iterations = solver.last_iterations();
     if (!dx.allFinite()) {
-      result.failure = "the linear solve gave non-finite values";
+      const std::string why = solver.failure_reason();
+      result.failure = why.empty() ? "the linear solve gave non-finite values" : "the linear solve failed: " + why;
       return result;
     }
     const double g0 = dx.dot(R);  // < 0 for a descent direction
@@ -98,6 +100,7 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const S
     rec.energy = std::abs(step * dx.dot(R_trial));
     rec.step = step;
     rec.fresh_tangent = !reuse;
+    rec.linear_iterations = linear_iterations;
     result.iterations.push_back(rec);
     if (on_iteration) on_iteration(rec);
     const double u_step = (s.u - start.u).norm();

@@ -44,6 +44,7 @@ struct NewtonIteration {
   int iteration = 0;
   double residual_u = 0, residual_p = 0, increment = 0, energy = 0, step = 1;
   bool fresh_tangent = true;  // false: solved with the last iteration's factorised tangent
+  int linear_iterations = 0;  // GMRES iterations of its linear solve (0: a direct solve)
 };
 
 struct NewtonTimes {

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
 
+#include "core/error.h"
 #include "io/yaml_reader.h"
 #include "simulation/scenario.h"
 
@@ -58,4 +61,29 @@ TEST(ScenarioBreathing, KeysReachTheSolverInItsUnits) {
   EXPECT_NEAR(sc.rest_pleural_pressure, -5 * 98.0665e-6, 1e-15);
   ASSERT_EQ(sc.airways[0].schedule.size(), 3u);
   EXPECT_FALSE(sc.airways[0].schedule[1].second);
+}
+
+// solver.reuse_factors (docs/solve.md): unset or auto leaves the choice to the stage (on with
+// porous tissue), true and false force it; the GMRES settings are checked with their lines.
+TEST(ScenarioBreathing, ReuseFactorsIsAutoTrueOrFalse) {
+  auto read = [](const std::string& solver) {
+    return simulation::read_scenario(YamlDocument::load_string(std::string(kText) + solver, "scenario.yaml"));
+  };
+  EXPECT_FALSE(read("").reuse_factors.has_value());
+  EXPECT_FALSE(read("solver: {reuse_factors: auto}\n").reuse_factors.has_value());
+  EXPECT_EQ(read("solver: {reuse_factors: true}\n").reuse_factors, std::optional<bool>(true));
+  EXPECT_EQ(read("solver: {reuse_factors: false}\n").reuse_factors, std::optional<bool>(false));
+  const auto sc = read("solver: {krylov_tolerance: 1e-9, krylov_max_iterations: 60, refactorise_above: 20}\n");
+  EXPECT_DOUBLE_EQ(sc.krylov.tolerance, 1e-9);
+  EXPECT_EQ(sc.krylov.max_iterations, 60);
+  EXPECT_EQ(sc.krylov.refactorise_above, 20);
+  for (const char* bad : {"solver: {reuse_factors: sometimes}\n", "solver: {krylov_tolerance: 0.5}\n", "solver: {krylov_max_iterations: 0}\n",
+                          "solver: {refactorise_above: -1}\n"}) {
+    try {
+      read(bad);
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("scenario.yaml:9"), std::string::npos) << e.what();
+    }
+  }
 }
