@@ -131,8 +131,7 @@ steps:
     params:
       name: phantom ground truth
 
-  # The simulated motion measured the same way: all inspiratory intercostals (chapter 2; in the
-  # target `intercostal`) ...
+  # The simulated motion measured the same way: all inspiratory intercostals (chapter 2) ...
   measure_all_inspiratory:
     stage: measure
     inputs:
@@ -146,8 +145,8 @@ steps:
     params:
       name: "simulation: inspiratory intercostals"
 
-  # ... and the quiet-breathing cycle with porous lungs (thesis chapter 4): lung volume, air in,
-  # alveolar and pleural pressure besides the rib and diaphragm motion.
+  # ... and the quiet-breathing cycle with porous lungs (thesis chapter 4; target `breathing`):
+  # lung volume, air in, alveolar and pleural pressure besides the rib and diaphragm motion.
   measure_quiet_breathing:
     stage: measure
     inputs:
@@ -167,6 +166,24 @@ steps:
     stage: report
     inputs:
       metrics:
+        - "${measure_all_inspiratory.metrics}"
+        - "${measure_fourdct.metrics}"
+        - "${measure_phantom_truth.metrics}"
+      targets: config/validation_targets.yaml
+      registration:
+        - "${register_fourdct.report}"
+      pictures:
+        - "${solve_all_inspiratory.pictures}"
+    outputs:
+      report: report.html
+      summary: report.json
+
+  # The same report with the quiet-breathing cycle as the simulation (target `breathing`):
+  # lung volume, air, alveolar and pleural pressure against their physiological ranges.
+  report_breathing:
+    stage: report
+    inputs:
+      metrics:
         - "${measure_quiet_breathing.metrics}"
         - "${measure_fourdct.metrics}"
         - "${measure_phantom_truth.metrics}"
@@ -176,8 +193,8 @@ steps:
       pictures:
         - "${solve_quiet_breathing.pictures}"
     outputs:
-      report: report.html
-      summary: report.json
+      report: breathing/report.html
+      summary: breathing/report.json
 
   # Thesis chapter 2 on the sample model (config/scenarios/, docs/solve.md): the external and
   # the internal intercostal of interspace 5 alone, the external with craniocaudal fibres, and
@@ -254,8 +271,8 @@ steps:
       pictures: intercostal/all_expiratory/pictures
 
   # Thesis chapter 4 on the breathing model (config/scenarios/, docs/breathing.md): the 5 s quiet
-  # breathing cycle with porous lungs, the airways open as in the thesis (in the main job: the
-  # report's simulation) and behind a lumped airway resistance (target `breathing`).
+  # breathing cycle with porous lungs, the airways open as in the thesis and behind a lumped
+  # airway resistance (target `breathing`, with its report).
   solve_quiet_breathing:
     stage: solve
     inputs:
@@ -485,8 +502,8 @@ steps:
       plots: intercostal/fragments/plots
 
 targets:
-  intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, measure_all_inspiratory, solve_all_expiratory]
-  breathing: [solve_quiet_breathing, solve_quiet_breathing_resistance]
+  intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
+  breathing: [solve_quiet_breathing, measure_quiet_breathing, report_breathing, solve_quiet_breathing_resistance]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 
 default: [labels, mesh, fibres, phantom, report]
