@@ -48,7 +48,7 @@ Join join_at(const ForceLength& f, int k) {
 
 namespace {
 // The end ramp beyond one of the table's ends: the cubic Hermite from the end's value and
-// slope to 0 with zero slope over `width` outward (x0 the end, d = +width above 1.2, -width
+// slope to 0 with zero slope over a width outward (x0 the end, d = +width above 1.2, -width
 // below 0.6). f, f' and the integral from x0, in the local t = (lambda - x0) / d.
 struct EndRamp {
   double x0, d, f, s;  // end, signed width, value and slope of the table there
@@ -68,17 +68,21 @@ struct EndRamp {
     return d * (f * (u4 / 2 - u3 + u) + d * s * (u4 / 4 - 2 * u3 / 3 + u2 / 2));
   }
 };
-EndRamp low_ramp(const ForceLength& f) { return {kLow, -f.end_ramp, f.slope[0] * kLow + f.intercept[0], f.slope[0]}; }
+// Over the width where the end's line reaches 0 (f / |slope|), the Hermite cubic is
+// f (1 - t)^2 (1 + t): it leaves the end on the table's line and reaches 0 with zero slope,
+// at most 4/3 as steep as that line (at t = 1/3).
+EndRamp ramp_at(double x, double f, double s) { return {x, -f / s, f, s}; }
+EndRamp low_ramp(const ForceLength& f) { return ramp_at(kLow, f.slope[0] * kLow + f.intercept[0], f.slope[0]); }
 EndRamp high_ramp(const ForceLength& f) {
   const double x = kLow + kSegments * kWidth;
-  return {x, f.end_ramp, f.slope[kSegments - 1] * x + f.intercept[kSegments - 1], f.slope[kSegments - 1]};
+  return ramp_at(x, f.slope[kSegments - 1] * x + f.intercept[kSegments - 1], f.slope[kSegments - 1]);
 }
 }  // namespace
 
 double ForceLength::value(double l) const {
   const int s = segment(l);
   if (s < 0) {
-    if (end_ramp <= 0) return 0;
+    if (!end_ramps) return 0;
     const EndRamp lo = low_ramp(*this), hi = high_ramp(*this);
     return lo.covers(l) ? lo.value(l) : hi.covers(l) ? hi.value(l) : 0;
   }
@@ -97,7 +101,7 @@ double ForceLength::value(double l) const {
 double ForceLength::slope_at(double l) const {
   const int s = segment(l);
   if (s < 0) {
-    if (end_ramp <= 0) return 0;
+    if (!end_ramps) return 0;
     const EndRamp lo = low_ramp(*this), hi = high_ramp(*this);
     return lo.covers(l) ? lo.slope(l) : hi.covers(l) ? hi.slope(l) : 0;
   }
@@ -126,7 +130,7 @@ double ForceLength::integral(double l) const {
     if (b > a) sum += piece(s, a, b);
   }
   double F = l >= 1 ? sum : -sum;
-  if (end_ramp > 0) {  // beyond the table's ends: the ramps, integrated from the end outwards
+  if (end_ramps) {  // beyond the table's ends: the ramps, integrated from the end outwards
     if (l < kLow) F += low_ramp(*this).integral_from_end(l);
     if (l > kLow + kSegments * kWidth) F += high_ramp(*this).integral_from_end(l);
   }

@@ -39,14 +39,17 @@ enum class ForceLengthTable { Intercostal, Diaphragm };
 // (diaphragm) at 1.2, 0.03 and 0.28 at 0.6: a fibre at an end has no equilibrium next to it,
 // and Newton stagnates at the jump's force whatever the step (the sample's breathing cycle
 // stalled at t = 1.57 s, |R| 0.0065 N at every cut-back, with 347 muscle elements beyond 1.15
-// and 13 below 0.7). So each end runs down to 0 over `end_ramp` in stretch, by the cubic that
-// matches the table's value and slope at the end and leaves with zero slope (C1 throughout);
-// inside [0.6, 1.2) the table is untouched.
+// and 13 below 0.7). So each end goes on along its last segment's line and rounds off to 0
+// where that line would reach it (the cubic f (1 - t)^2 (1 + t) over the width f / |slope|:
+// intercostal to 1.341 and 0.565, diaphragm to 1.550 and 0.444): C1 throughout, at most 4/3
+// as steep as the end segment (a first ramp over a fixed 0.1 was up to 3.5 times as steep, and
+// its softening inverted elements along Newton directions). Inside [0.6, 1.2) the table is
+// untouched.
 struct ForceLength {
   // segment s covers [0.6 + 0.1 s, 0.7 + 0.1 s): f = slope[s] * lambda + intercept[s]
   std::array<double, 6> slope{}, intercept{};
   double smoothing = 0.01;  // width of the parabolic joins, in stretch; 0: the piecewise linear table
-  double end_ramp = 0.1;    // width of the ramps to 0 beyond 0.6 and 1.2, in stretch; 0: the published jumps
+  bool end_ramps = true;    // the ends continued to 0 (above); false: the published jumps
   double value(double lambda) const;
   double slope_at(double lambda) const;
   double integral(double lambda) const;  // int_1^lambda f

@@ -64,7 +64,7 @@ TEST(ForceLength, TablesMatchTheThesisEquations) {
   ForceLength ic = force_length(ForceLengthTable::Intercostal);
   ForceLength dia = force_length(ForceLengthTable::Diaphragm);
   ic.smoothing = dia.smoothing = 0;  // the published tables
-  ic.end_ramp = dia.end_ramp = 0;
+  ic.end_ramps = dia.end_ramps = false;
   EXPECT_NEAR(ic.value(1.0), 1.0, 1e-12);        // eq. 2.9: -2.30 + 3.30
   EXPECT_NEAR(ic.value(0.95), 3.10 * 0.95 - 2.10, 1e-12);
   EXPECT_NEAR(ic.value(1.15), -3.20 * 1.15 + 4.29, 1e-12);
@@ -87,7 +87,7 @@ TEST(ForceLength, SmoothedJoinsAreC1AndClose) {
     const ForceLength& smooth = force_length(which);
     ForceLength table = smooth;
     table.smoothing = 0;
-    table.end_ramp = 0;
+    table.end_ramps = false;
     const double h = smooth.smoothing / 2;
     double worst = 0;
     for (double l = 0.6005; l < 1.1995; l += 1e-4) {
@@ -100,47 +100,56 @@ TEST(ForceLength, SmoothedJoinsAreC1AndClose) {
       if (std::abs(l * 10 - std::round(l * 10)) * 0.1 > h + 1e-9) {
         EXPECT_EQ(smooth.value(l), table.value(l)) << l;
       }
-    for (double l : {0.62, 0.703, 0.7985, 0.998, 1.0, 1.002, 1.097, 1.19, 1.25, 1.3, 1.4, 0.55, 0.5, 0.4}) {  // the antiderivative
+    for (double l : {0.62, 0.703, 0.7985, 0.998, 1.0, 1.002, 1.097, 1.19, 1.25, 1.3, 1.4, 1.6, 0.55, 0.5, 0.4}) {  // the antiderivative
       double sum = 0;
       const int n = 400000;
-      // f is 0 beyond the end ramps (0.5, 1.3): sum only inside them
-      const double a = std::max(0.5, std::min(1.0, l)), b = std::min(1.3, std::max(1.0, l));
+      // f is 0 beyond the end ramps (at most 0.44 ... 1.55): sum only inside them
+      const double a = std::max(0.44, std::min(1.0, l)), b = std::min(1.56, std::max(1.0, l));
       for (int i = 0; i < n; ++i) sum += smooth.value(a + (i + 0.5) * (b - a) / n) * (b - a) / n;
       EXPECT_NEAR(smooth.integral(l), l >= 1 ? sum : -sum, 1e-7) << l;
     }
   }
 }
 
-// The ends of eq. 2.9-2.10 run down to 0 over end_ramp (0.1) instead of jumping: the table's
-// value and slope at 0.6 and 1.2, zero value and slope at 0.5 and 1.3, C1 and non-negative in
-// between, 0 beyond.
-TEST(ForceLength, EndRampsAreC1FromTheTableToZero) {
-  for (auto which : {ForceLengthTable::Intercostal, ForceLengthTable::Diaphragm}) {
-    const ForceLength& f = force_length(which);
+// The ends of eq. 2.9-2.10 go on along their last line and round off to 0 instead of
+// jumping: the table's value and slope at 0.6 and 1.2, zero value and slope where the line
+// would reach 0, C1, non-negative and at most 4/3 as steep as the end segment in between
+// (the cubic's steepest, at a third of the way), 0 beyond.
+TEST(ForceLength, EndRampsContinueTheTableToZeroC1) {
+  struct End { ForceLengthTable table; double low_zero, high_zero; };
+  for (const End& e : {End{ForceLengthTable::Intercostal, 0.48 / 0.85, 4.29 / 3.20}, End{ForceLengthTable::Diaphragm, 0.80 / 1.80, 3.27 / 2.11}}) {
+    const ForceLength& f = force_length(e.table);
     ForceLength table = f;
-    table.end_ramp = 0;
-    ASSERT_DOUBLE_EQ(f.end_ramp, 0.1);
+    table.end_ramps = false;
+    ASSERT_TRUE(f.end_ramps);
     const double d = 1e-7;
-    for (double l = 0.45; l < 1.35; l += 1e-4) {
+    const double low_slope = table.slope_at(0.6), high_slope = std::abs(table.slope_at(1.2 - 1e-9));  // the end segments' slopes
+    for (double l = 0.4; l < 1.6; l += 1e-4) {
       EXPECT_NEAR((f.value(l + d) - f.value(l - d)) / (2 * d), f.slope_at(l), 1e-4) << l;
       EXPECT_GE(f.value(l), -1e-15) << l;
+      if (l < 0.6) {
+        EXPECT_LE(std::abs(f.slope_at(l)), 4.0 / 3 * low_slope + 1e-9) << l;
+      }
+      if (l >= 1.2) {
+        EXPECT_LE(std::abs(f.slope_at(l)), 4.0 / 3 * high_slope + 1e-9) << l;
+      }
       if (l >= 0.6 && l < 1.2) {
         EXPECT_EQ(f.value(l), table.value(l)) << "inside the table: untouched, " << l;
       }
     }
-    // the published values at the ends, approached from outside
+    // the published values and slopes at the ends, approached from outside
     EXPECT_NEAR(f.value(1.2 + 1e-9), table.value(1.2 - 1e-9), 1e-6);
     EXPECT_NEAR(f.value(0.6 - 1e-9), table.value(0.6), 1e-6);
     EXPECT_NEAR(f.slope_at(1.2 + 1e-9), table.slope_at(1.2 - 1e-9), 1e-6);
     EXPECT_NEAR(f.slope_at(0.6 - 1e-9), table.slope_at(0.6), 1e-6);
-    for (double l : {0.5, 0.45, 0.2, 1.3, 1.31, 2.0}) {
+    // zero where the end lines reach zero, and beyond
+    for (double l : {e.low_zero, e.low_zero - 0.01, 0.2, e.high_zero, e.high_zero + 0.01, 2.0}) {
       EXPECT_NEAR(f.value(l), 0.0, 1e-12) << l;
-      EXPECT_NEAR(f.slope_at(l), 0.0, 1e-12) << l;
+      EXPECT_NEAR(f.slope_at(l), 0.0, 1e-9) << l;
     }
+    EXPECT_GT(f.value(e.high_zero - 0.02), 0);
+    EXPECT_GT(f.value(e.low_zero + 0.005), 0);
   }
-  // the published jumps, for the record: intercostal 0.45 and diaphragm 0.738 at 1.2
-  EXPECT_NEAR(force_length(ForceLengthTable::Intercostal).value(1.2 + 1e-12), -3.20 * 1.2 + 4.29, 1e-9);
-  EXPECT_NEAR(force_length(ForceLengthTable::Diaphragm).value(1.2 + 1e-12), -2.11 * 1.2 + 3.27, 1e-9);
 }
 
 TEST(ForceLength, PassiveFibreIntegralAndSlope) {
@@ -162,7 +171,7 @@ TEST(HillMuscle, StressAndTangentAreTheDerivativesInTheEndRamps) {
   const Eigen::Vector3d N = Eigen::Vector3d(1, 0.4, -0.3).normalized();
   int checked = 0;
   for (auto table : {ForceLengthTable::Intercostal, ForceLengthTable::Diaphragm})
-    for (double stretch : {0.53, 0.57, 1.23, 1.27}) {
+    for (double stretch : {0.57, 0.59, 1.23, 1.3}) {
       p.table = table;
       // isochoric stretch along N: F = s N N^T + s^(-1/2) (I - N N^T)
       const Eigen::Matrix3d NN = N * N.transpose();
