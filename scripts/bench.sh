@@ -20,12 +20,16 @@ if [ "$(cat "$data/stage_versions.txt" 2>/dev/null)" != "$versions" ]; then
 fi
 names=("$@")
 [ ${#names[@]} -eq 0 ] && names=(driver_noop labels mesh solve solve_scaling cooks register)
+# the sample's tissue labels (1.5 mm) under $data/, made once
+sample_labels() {
+  [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+    --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+}
 # the sample model at a mesh size_scale: tissue labels, mesh, fibres under $data/scale_<s>/
 sample_model() {
   local s="$1" dir="$data/scale_$1"
   mkdir -p "$dir"
-  [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
-    --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+  sample_labels
   [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" --surfaces "$dir/surfaces.vtp" \
     --set size_scale="$s" --set enforce_gates=false -q
   [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
@@ -52,10 +56,7 @@ for n in "${names[@]}"; do
       # the sample phantom's tissue labels (1.5 mm) meshed at size_scale 1, about the thesis's
       # scale; then bare make_mesh_3 on the same domains and criteria, with no optimisation and
       # with CGAL's own (perturb + exude): the stage's overhead is the ratio of the medians
-      if [ ! -f "$data/tissue.nii.gz" ]; then
-        "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
-          --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
-      fi
+      sample_labels
       in=(--tissue "$data/tissue.nii.gz" --labels "$data/labels.json")
       "$bin/bench_run_timed" --name mesh_sample --repeats 3 --goal 60 --json "$results/mesh_sample.json" -- \
         "$bin/pneuma-mesh" "${in[@]}" --mesh "$data/mesh.vtu" --surfaces "$data/surfaces.vtp" -q
@@ -76,8 +77,7 @@ PY
       # thesis chapter 2 on the sample model: the external intercostal of interspace 5
       # (rib cage and intercostals, ~150k unknowns); the split per Newton iteration from the log
       if [ ! -f "$data/model.vtu" ]; then
-        [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
-          --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+        sample_labels
         [ -f "$data/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$data/mesh.vtu" -q
         "$bin/pneuma-fibres" --mesh "$data/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$data/model.vtu" --landmarks "$data/landmarks.json" -q
       fi
@@ -129,8 +129,7 @@ PY
       s="${PNEUMA_BREATHING_SCALE:-1.3}"
       dir="$data/breathing_scale_$s"
       mkdir -p "$dir"
-      [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
-        --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+      sample_labels
       sizes=()
       [ "$s" = 1.3 ] && sizes=(--set 'cell_size_by_group={"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.2, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12, "mediastinum": 10, "endothoracic": 12}')
       [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
@@ -149,8 +148,7 @@ PY
       # goal <= 5 min on 2 cores. The error against the phantom's ground truth is in the report.
       [ -f "$data/phantom_fields/4dct/displacement_05.nii.gz" ] || "$bin/pneuma-phantom" --segmentation "$data/phantom_fields/seg.nii.gz" \
         --ct "$data/phantom_fields/ct.nii.gz" --fourdct "$data/phantom_fields/4dct" -q
-      [ -f "$data/tissue.nii.gz" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
-        --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" -q
+      sample_labels
       rm -rf "$data/registration"
       "$bin/bench_run_timed" --name register_sample --repeats 1 --goal 300 --json "$results/register_sample.json" -- \
         "$bin/pneuma-register" --fourdct "$root/sample_data/phantom/4dct" --tissue "$data/tissue.nii.gz" --truth "$data/phantom_fields/4dct" \

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace pneuma::mechanics {
 
@@ -26,8 +27,9 @@ double passive_stress_integral(const PassiveFibreParams& p, double l) {
 namespace {
 constexpr double kLow = 0.6, kWidth = 0.1;
 constexpr int kSegments = 6;
+constexpr double kHigh = kLow + kSegments * kWidth;  // the table's upper end, 1.2
 int segment(double l) {
-  if (!(l >= kLow) || l >= kLow + kSegments * kWidth) return -1;
+  if (!(l >= kLow) || l >= kHigh) return -1;
   return std::min(kSegments - 1, static_cast<int>(std::floor((l - kLow) / kWidth + 1e-12)));
 }
 }  // namespace
@@ -74,17 +76,22 @@ struct EndRamp {
 EndRamp ramp_at(double x, double f, double s) { return {x, -f / s, f, s}; }
 EndRamp low_ramp(const ForceLength& f) { return ramp_at(kLow, f.slope[0] * kLow + f.intercept[0], f.slope[0]); }
 EndRamp high_ramp(const ForceLength& f) {
-  const double x = kLow + kSegments * kWidth;
-  return ramp_at(x, f.slope[kSegments - 1] * x + f.intercept[kSegments - 1], f.slope[kSegments - 1]);
+  return ramp_at(kHigh, f.slope[kSegments - 1] * kHigh + f.intercept[kSegments - 1], f.slope[kSegments - 1]);
+}
+// The ramp that covers a stretch outside the table, if any.
+std::optional<EndRamp> ramp_covering(const ForceLength& f, double l) {
+  if (!f.end_ramps) return std::nullopt;
+  for (const EndRamp& r : {low_ramp(f), high_ramp(f)})
+    if (r.covers(l)) return r;
+  return std::nullopt;
 }
 }  // namespace
 
 double ForceLength::value(double l) const {
   const int s = segment(l);
   if (s < 0) {
-    if (!end_ramps) return 0;
-    const EndRamp lo = low_ramp(*this), hi = high_ramp(*this);
-    return lo.covers(l) ? lo.value(l) : hi.covers(l) ? hi.value(l) : 0;
+    const auto r = ramp_covering(*this, l);
+    return r ? r->value(l) : 0;
   }
   double f = slope[static_cast<std::size_t>(s)] * l + intercept[static_cast<std::size_t>(s)];
   const double h = smoothing / 2;
@@ -101,9 +108,8 @@ double ForceLength::value(double l) const {
 double ForceLength::slope_at(double l) const {
   const int s = segment(l);
   if (s < 0) {
-    if (!end_ramps) return 0;
-    const EndRamp lo = low_ramp(*this), hi = high_ramp(*this);
-    return lo.covers(l) ? lo.slope(l) : hi.covers(l) ? hi.slope(l) : 0;
+    const auto r = ramp_covering(*this, l);
+    return r ? r->slope(l) : 0;
   }
   double d = slope[static_cast<std::size_t>(s)];
   const double h = smoothing / 2;
@@ -132,7 +138,7 @@ double ForceLength::integral(double l) const {
   double F = l >= 1 ? sum : -sum;
   if (end_ramps) {  // beyond the table's ends: the ramps, integrated from the end outwards
     if (l < kLow) F += low_ramp(*this).integral_from_end(l);
-    if (l > kLow + kSegments * kWidth) F += high_ramp(*this).integral_from_end(l);
+    if (l > kHigh) F += high_ramp(*this).integral_from_end(l);
   }
   // plus each join's correction, integrated from below the join
   const double h = smoothing / 2;

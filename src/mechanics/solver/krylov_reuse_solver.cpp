@@ -68,21 +68,21 @@ KrylovReuseSolver::KrylovReuseSolver(std::unique_ptr<LinearSolver> direct, Krylo
 std::string KrylovReuseSolver::name() const { return direct_->name() + ", its factors reused through GMRES"; }
 
 bool KrylovReuseSolver::factorise(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& K) {
-  K_ = K;
   failure_.clear();
   const bool same_pattern = factored_ && K.rows() == rows_ && K.nonZeros() == nnz_;
   rows_ = K.rows();
   nnz_ = K.nonZeros();
   if (same_pattern && !refactorise_next_) {
+    K_ = K;  // kept for GMRES: only a tangent the factors do not belong to is copied
     factors_match_ = false;
     return true;
   }
-  return refactorise();
+  return refactorise(K);
 }
 
-bool KrylovReuseSolver::refactorise() {
+bool KrylovReuseSolver::refactorise(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& K) {
   refactorise_next_ = false;
-  factored_ = direct_->factorise(K_);
+  factored_ = direct_->factorise(K);
   factors_match_ = factored_;
   sum_times();
   return factored_;
@@ -109,7 +109,7 @@ Eigen::VectorXd KrylovReuseSolver::solve(const Eigen::VectorXd& rhs) {
   }
   // the old factors no longer precondition this tangent: factorise it
   ++times_.krylov_failures;
-  if (!refactorise()) {
+  if (!refactorise(K_)) {
     failure_ = fmt::format("{} (factorising the tangent after GMRES did not converge in {} iterations)", direct_->failure_reason(), its);
     return Eigen::VectorXd::Constant(rhs.size(), std::numeric_limits<double>::quiet_NaN());
   }

@@ -44,14 +44,14 @@ class KrylovReuseSolver : public LinearSolver {
   int last_iterations() const override { return last_iterations_; }
 
  private:
-  bool refactorise();
+  bool refactorise(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& K);
   void sum_times();
 
   std::unique_ptr<LinearSolver> direct_;
   KrylovSettings cfg_;
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> K_;  // the tangent to solve with
+  Eigen::SparseMatrix<double, Eigen::ColMajor, int> K_;  // the last tangent given, while the factors are an earlier one's
   bool factored_ = false;       // the direct solver holds factors of some tangent
-  bool factors_match_ = false;  // ... of K_ itself
+  bool factors_match_ = false;  // ... of the last tangent given
   bool refactorise_next_ = false;
   int last_iterations_ = 0;
   Eigen::Index rows_ = 0, nnz_ = 0;  // the pattern the factors belong to
