@@ -297,6 +297,84 @@ steps:
       log: breathing/quiet_resistance/solver_log.json
       pictures: breathing/quiet_resistance/pictures
 
+  # Thesis chapter 5 on the breathing model (config/scenarios/cpr/, docs/cpr.md): one chest
+  # compression (400 N on the lower sternum) under each of the five airway schedules, the heart's
+  # blood draining into the preload and afterload Windkessels; then the study that compares them
+  # like Fig. 5-6 to 5-15 (target `cpr`, one folder per schedule under cpr/).
+  solve_cpr_open:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/cpr/cpr_open.yaml
+    outputs:
+      results: cpr/open/results
+      probes: cpr/open/probes.csv
+      log: cpr/open/solver_log.json
+      pictures: cpr/open/pictures
+
+  solve_cpr_occluded:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/cpr/cpr_occluded.yaml
+    outputs:
+      results: cpr/occluded/results
+      probes: cpr/occluded/probes.csv
+      log: cpr/occluded/solver_log.json
+      pictures: cpr/occluded/pictures
+
+  solve_cpr_open_occluded:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/cpr/cpr_open_occluded.yaml
+    outputs:
+      results: cpr/open_occluded/results
+      probes: cpr/open_occluded/probes.csv
+      log: cpr/open_occluded/solver_log.json
+      pictures: cpr/open_occluded/pictures
+
+  solve_cpr_occluded_open:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/cpr/cpr_occluded_open.yaml
+    outputs:
+      results: cpr/occluded_open/results
+      probes: cpr/occluded_open/probes.csv
+      log: cpr/occluded_open/solver_log.json
+      pictures: cpr/occluded_open/pictures
+
+  solve_cpr_occluded_open_occluded_open:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/cpr/cpr_occluded_open_occluded_open.yaml
+    outputs:
+      results: cpr/occluded_open_occluded_open/results
+      probes: cpr/occluded_open_occluded_open/probes.csv
+      log: cpr/occluded_open_occluded_open/solver_log.json
+      pictures: cpr/occluded_open_occluded_open/pictures
+
+  cpr_study:
+    stage: cpr-study
+    inputs:
+      probes:
+        - "${solve_cpr_open.probes}"
+        - "${solve_cpr_occluded.probes}"
+        - "${solve_cpr_open_occluded.probes}"
+        - "${solve_cpr_occluded_open.probes}"
+        - "${solve_cpr_occluded_open_occluded_open.probes}"
+    outputs:
+      table: cpr/study/cpr_study.csv
+      summary: cpr/study/cpr_study.json
+      plots: cpr/study/plots
+
   # Thesis §2.2.3, the fragment sweeps: each layer's fragment k (1 dorsal .. 8 ventral) alone.
   # Generated, with their scenarios, by scripts/make-fragment-scenarios.py (target: fragments).
   solve_external_f1:
@@ -504,6 +582,7 @@ steps:
 targets:
   intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
   breathing: [solve_quiet_breathing, measure_quiet_breathing, report_breathing, solve_quiet_breathing_resistance]
+  cpr: [solve_cpr_open, solve_cpr_occluded, solve_cpr_open_occluded, solve_cpr_occluded_open, solve_cpr_occluded_open_occluded_open, cpr_study]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 
 default: [labels, mesh, fibres, phantom, report]

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
 # usage: scripts/bench.sh [NAME...]
-#   names: driver_noop labels mesh solve solve_scaling cooks register breathing (default: all but breathing,
-#   which takes longer than the rest together)
+#   names: driver_noop labels mesh solve solve_scaling cooks register breathing cpr (default: all but breathing
+#   and cpr, which take longer than the rest together)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNEUMA_BUILD_DIR:-$root/build}"
@@ -32,6 +32,19 @@ sample_model() {
   sample_labels
   [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" --surfaces "$dir/surfaces.vtp" \
     --set size_scale="$s" --set enforce_gates=false -q
+  [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
+    --landmarks "$dir/landmarks.json" -q
+}
+# the breathing model at a size_scale (at 1.3 pipeline.yaml's mesh_breathing, with its sheet
+# sizes) under $data/breathing_scale_<s>/; sets dir
+breathing_model() {
+  local s="$1" sizes=()
+  dir="$data/breathing_scale_$s"
+  mkdir -p "$dir"
+  sample_labels
+  [ "$s" = 1.3 ] && sizes=(--set 'cell_size_by_group={"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.2, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12, "mediastinum": 10, "endothoracic": 12}')
+  [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
+    --surfaces "$dir/surfaces.vtp" --set size_scale="$s" "${sizes[@]}" -q
   [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
     --landmarks "$dir/landmarks.json" -q
 }
@@ -127,21 +140,25 @@ PY
       # breathing model (pipeline.yaml's mesh_breathing: size_scale 1.3, intercostal sheets 2.2 x
       # 1.3 mm; PNEUMA_BREATHING_SCALE=1 meshes at the thesis's scale instead); goal <= 10 min
       s="${PNEUMA_BREATHING_SCALE:-1.3}"
-      dir="$data/breathing_scale_$s"
-      mkdir -p "$dir"
-      sample_labels
-      sizes=()
-      [ "$s" = 1.3 ] && sizes=(--set 'cell_size_by_group={"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.2, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12, "mediastinum": 10, "endothoracic": 12}')
-      [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
-        --surfaces "$dir/surfaces.vtp" --set size_scale="$s" "${sizes[@]}" -q
-      [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
-        --landmarks "$dir/landmarks.json" -q
+      breathing_model "$s"
       rm -rf "$dir/solve"
       "$bin/bench_run_timed" --name "breathing_scale_$s" --repeats 1 --goal 600 --json "$results/breathing_scale_$s.json" -- \
         "$bin/pneuma-solve" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
         --scenario "$root/config/scenarios/ch4_quiet_breathing.yaml" --results "$dir/solve/results" \
         --probes "$dir/solve/probes.csv" --log "$dir/solve/solver_log.json" -q
       /usr/bin/python3 "$root/scripts/solve_split.py" "$dir/solve/solver_log.json" "$results/breathing_split_scale_$s.json"
+      ;;
+    cpr)
+      # thesis chapter 5: one chest compression (400 N over 0.3 s, released over 0.3 s, 1 s in
+      # all) with the airway open, the heart's blood draining into the Windkessels, on the
+      # breathing model of the `breathing` benchmark; goal <= 3 min
+      breathing_model 1.3
+      rm -rf "$dir/cpr"
+      "$bin/bench_run_timed" --name cpr_open --repeats 1 --goal 180 --json "$results/cpr_open.json" -- \
+        "$bin/pneuma-solve" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
+        --scenario "$root/config/scenarios/cpr/cpr_open.yaml" --results "$dir/cpr/results" \
+        --probes "$dir/cpr/probes.csv" --log "$dir/cpr/solver_log.json" -q
+      /usr/bin/python3 "$root/scripts/solve_split.py" "$dir/cpr/solver_log.json" "$results/cpr_split.json"
       ;;
     register)
       # the sample 4D-CT (10 phases, 3 mm) registered to phase 00 with the stage's defaults;

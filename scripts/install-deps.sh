@@ -8,9 +8,10 @@ packages=(
   build-essential cmake pkg-config ccache
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer
   clang libclang-rt-dev
-  # geometry, imaging, visualisation, linear algebra
+  # geometry, imaging, visualisation, linear algebra (ITK links FFTW, which its -dev package
+  # only recommends)
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev
-  libinsighttoolkit5-dev libvtk9-dev libeigen3-dev
+  libinsighttoolkit5-dev libfftw3-dev libvtk9-dev libeigen3-dev
   libsuitesparse-dev libopenblas0-pthread
   # configuration, command line, logging, JSON, hashing
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libssl-dev zlib1g-dev

@@ -106,7 +106,8 @@ pneuma_warnings(pneuma_vtk_io)
 
 # Simulation set-up: scenarios (YAML) and the mechanics model built from the fibres stage's model.
 add_library(pneuma_simulation STATIC simulation/scenario.cpp simulation/model_builder.cpp simulation/febio_export.cpp simulation/fragment_sweep.cpp
-            simulation/solve_case.cpp simulation/breathing_probes.cpp simulation/contact_split.cpp)
+            simulation/solve_case.cpp simulation/breathing_probes.cpp simulation/circulation_probes.cpp simulation/element_measures.cpp
+            simulation/contact_split.cpp simulation/cpr_study.cpp)
 target_link_libraries(pneuma_simulation PUBLIC pneuma_mechanics pneuma_io pneuma_anatomy pneuma_fibres pneuma_vtk_io PRIVATE fmt::fmt)
 pneuma_warnings(pneuma_simulation)
 

@@ -10,6 +10,7 @@ const std::vector<const StageSpec*>& stage_catalog() {
       &solve_stage_spec(),
       &export_febio_stage_spec(),
       &sweep_stage_spec(),
+      &cpr_study_stage_spec(),
       &register_stage_spec(),
       &measure_stage_spec(),
       &report_stage_spec(),

@@ -19,6 +19,7 @@ const StageSpec& fibres_stage_spec();
 const StageSpec& solve_stage_spec();
 const StageSpec& export_febio_stage_spec();
 const StageSpec& sweep_stage_spec();
+const StageSpec& cpr_study_stage_spec();
 const StageSpec& measure_stage_spec();
 const StageSpec& register_stage_spec();
 const StageSpec& report_stage_spec();

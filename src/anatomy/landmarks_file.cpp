@@ -126,7 +126,7 @@ class Checker {
       else if (v.is_object() && v.contains("nodes")) {
         for (const auto& [sub, x] : v.items()) {
           if (sub == "nodes") node_set(x, key + ".nodes");
-          else if (sub == "hilum") point(x, key + ".hilum");
+          else if (sub == "hilum" || sub == "top") point(x, key + "." + sub);
           else fail(key + "." + sub, "is not part of a node set");
         }
       } else fail(key, "is not a point, a node set or a face set");

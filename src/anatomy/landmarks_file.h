@@ -16,6 +16,7 @@ namespace pneuma {
 //   a node set     [id, ...]                                    fixed_vertebral, ...
 //   a face set     [[id, id, id], ...]                          contact, sternal_loading, ...
 //   an opening     {"nodes": [id, ...], "hilum": point}         airway_opening_<side>
+//                  {"nodes": [id, ...], "top": point}           heart_outlet
 //   ribs           [{rib, side, index, nodes, lateral_extreme?, joints and neck axis?}, ...]
 //   diaphragm      {left/right_dome_apex, lines: {L1..: {x, y}}, plane_X_y, plane_Z_x}
 //   frame, notes, missing ([{landmark, why}])

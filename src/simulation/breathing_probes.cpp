@@ -1,9 +1,9 @@
 #include "simulation/breathing_probes.h"
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "anatomy/label_schema.h"
+#include "simulation/element_measures.h"
 #include "simulation/scenario.h"
 
 namespace pneuma::simulation {
@@ -23,35 +23,10 @@ BreathingProbes::BreathingProbes(const mechanics::MechanicsProblem& pb, const st
   pleura_volume0_ = volume(pleura_, pb.initial_state());
 }
 
-double BreathingProbes::volume(const std::vector<int>& elements, const MechanicsState& s) const {
-  const auto& m = pb_.model();
-  double v = 0;
-  for (int e : elements) {
-    const auto& q = m.tets[static_cast<std::size_t>(e)];
-    std::array<Eigen::Vector3d, 4> x;
-    for (int a = 0; a < 4; ++a) {
-      const int n = q[static_cast<std::size_t>(a)];
-      x[static_cast<std::size_t>(a)] = m.points[static_cast<std::size_t>(n)] + s.u.segment<3>(3 * n);
-    }
-    v += (x[1] - x[0]).dot((x[2] - x[0]).cross(x[3] - x[0])) / 6;
-  }
-  return v;
-}
+double BreathingProbes::volume(const std::vector<int>& elements, const MechanicsState& s) const { return deformed_volume(pb_, elements, s); }
 
 double BreathingProbes::mean_pressure(const std::vector<int>& elements, const MechanicsState& s) const {
-  const auto& m = pb_.model();
-  double pv = 0, v = 0;
-  for (int e : elements) {
-    const auto& q = m.tets[static_cast<std::size_t>(e)];
-    const int law = m.law_of[static_cast<std::size_t>(e)];
-    const Eigen::Vector3d X0 = m.points[static_cast<std::size_t>(q[0])];
-    const double ve = (m.points[static_cast<std::size_t>(q[1])] - X0).dot((m.points[static_cast<std::size_t>(q[2])] - X0).cross(m.points[static_cast<std::size_t>(q[3])] - X0)) / 6;
-    double pe = 0;
-    for (int a = 0; a < 4; ++a) pe += s.p(pb_.pressure_index(q[static_cast<std::size_t>(a)], law)) / 4;
-    pv += pe * ve;
-    v += ve;
-  }
-  return v > 0 ? pv / v : 0.0;
+  return simulation::mean_pressure(pb_, elements, s);
 }
 
 std::string BreathingProbes::csv_header() {
@@ -70,7 +45,8 @@ BreathingSample BreathingProbes::at_rest() const {
 }
 
 BreathingSample BreathingProbes::step(const MechanicsState& now, const mechanics::StepTime& when) {
-  for (int k = 0; k < static_cast<int>(pb_.model().outlets.size()); ++k) air_in_ -= pb_.outlet_outflow(now, when, k);
+  for (int k = 0; k < static_cast<int>(pb_.model().outlets.size()); ++k)
+    if (!pb_.model().outlets[static_cast<std::size_t>(k)].windkessel) air_in_ -= pb_.outlet_outflow(now, when, k);  // airways, not the circulation
   BreathingSample b;
   b.lung_volume_change_mL = (volume(lung_, now) - lung_volume0_) * 1e-3;
   b.air_in_mL = air_in_ * 1e-3;

@@ -258,15 +258,49 @@ BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields
   for (std::size_t e = 0; e < fe.tets.size(); ++e)
     if (fe.laws[static_cast<std::size_t>(fe.law_of[e])].volumetric == mechanics::Volumetric::Biphasic)
       for (int v : fe.tets[e]) porous_node[static_cast<std::size_t>(v)] = 1;
+  // with a porous heart too (CPR), the air leaves the lungs' pore space, not the blood's
+  int lung_law = -1;
+  if (const auto it = std::find(fe.law_names.begin(), fe.law_names.end(), "lung"); it != fe.law_names.end()) {
+    const int k = static_cast<int>(it - fe.law_names.begin());
+    if (fe.laws[static_cast<std::size_t>(k)].volumetric == mechanics::Volumetric::Biphasic) {
+      lung_law = k;
+      std::fill(porous_node.begin(), porous_node.end(), 0);
+      for (std::size_t e = 0; e < fe.tets.size(); ++e)
+        if (fe.law_of[e] == k)
+          for (int v : fe.tets[e]) porous_node[static_cast<std::size_t>(v)] = 1;
+    }
+  }
   for (const auto& a : sc.airways) {
     mechanics::FluidOutlet o;
     o.name = a.set;
     o.resistance = a.resistance;
     o.schedule = a.schedule;
+    o.law = lung_law;
     for (int v : local_nodes(a.set, "airway"))
       if (porous_node[static_cast<std::size_t>(v)]) o.nodes.push_back(v);
     if (o.nodes.empty()) throw InputError(fmt::format("airway '{}': none of its nodes is on a porous tissue (give the lung law porous_neo_hookean)", a.set));
     out.notes.push_back(fmt::format("airway '{}': {} nodes on the porous tissue", a.set, o.nodes.size()));
+    fe.outlets.push_back(std::move(o));
+  }
+  // circulation (CPR): a Windkessel on the set's nodes of the porous tissue (the heart's blood)
+  for (const auto& c : sc.circulation) {
+    const auto law = std::find(fe.law_names.begin(), fe.law_names.end(), c.tissue);
+    if (law == fe.law_names.end()) throw InputError(fmt::format("circulation '{}': no material is given for tissue '{}'", c.name, c.tissue));
+    const int law_index = static_cast<int>(law - fe.law_names.begin());
+    if (fe.laws[static_cast<std::size_t>(law_index)].volumetric != mechanics::Volumetric::Biphasic)
+      throw InputError(fmt::format("circulation '{}': tissue '{}' is not porous (give it the law porous_neo_hookean: its pore fluid is the blood)", c.name, c.tissue));
+    std::vector<char> of_tissue(fe.points.size(), 0);
+    for (std::size_t e = 0; e < fe.tets.size(); ++e)
+      if (fe.law_of[e] == law_index)
+        for (int v : fe.tets[e]) of_tissue[static_cast<std::size_t>(v)] = 1;
+    mechanics::FluidOutlet o;
+    o.name = c.name;
+    o.windkessel = c.circuit;
+    o.law = law_index;
+    for (int v : local_nodes(c.set, "circulation"))
+      if (of_tissue[static_cast<std::size_t>(v)]) o.nodes.push_back(v);
+    if (o.nodes.empty()) throw InputError(fmt::format("circulation '{}': none of the nodes of '{}' is on the {}", c.name, c.set, c.tissue));
+    out.notes.push_back(fmt::format("circulation '{}': a Windkessel on {} nodes of the {}", c.name, o.nodes.size(), c.tissue));
     fe.outlets.push_back(std::move(o));
   }
   for (const auto& name : sc.probes) {

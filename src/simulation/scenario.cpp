@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -37,8 +38,35 @@ Curve breathing_curve(double T, double Ti, int cycles, const std::string& where)
   return Curve(pts, where);
 }
 
+// Chest compressions (thesis §5.1.2): `cycles` of 0 -> 1 over `compression` s, held `hold` s,
+// 1 -> 0 over `release` s, one every `period` s.
+Curve compressions_curve(const YamlDocument& doc, const YAML::Node& n, const std::string& what) {
+  doc.allow_keys(n, {"compressions", "compression", "hold", "release", "period"}, what);
+  const long long cycles = doc.as_integer(n["compressions"], what + ".compressions");
+  if (cycles < 1 || cycles > 1000) doc.fail(n["compressions"], what + ".compressions must be 1..1000");
+  auto seconds = [&](const char* key, double fallback, bool zero_ok) {
+    if (!n[key]) return fallback;
+    const double v = doc.as_number(n[key], what + "." + key);
+    if (!std::isfinite(v) || v < 0 || (!zero_ok && v == 0)) doc.fail(n[key], fmt::format("{}.{} must be {} 0 s", what, key, zero_ok ? ">=" : ">"));
+    return v;
+  };
+  const double c = seconds("compression", 0.3, false), h = seconds("hold", 0, true), r = seconds("release", 0.3, false);
+  const double period = seconds("period", c + h + r, false);
+  if (period < c + h + r) doc.fail(n["period"], fmt::format("{}.period ({} s) is shorter than a compression, its hold and its release ({} s)", what, period, c + h + r));
+  std::vector<std::pair<double, double>> pts;
+  for (long long k = 0; k < cycles; ++k) {
+    const double t0 = static_cast<double>(k) * period;
+    if (pts.empty() || pts.back().first < t0) pts.emplace_back(t0, 0.0);
+    pts.emplace_back(t0 + c, 1.0);
+    if (h > 0) pts.emplace_back(t0 + c + h, 1.0);
+    pts.emplace_back(t0 + c + h + r, 0.0);
+  }
+  return Curve(pts, doc.where(n) + ": " + what);
+}
+
 Curve read_curve(const YamlDocument& doc, const YAML::Node& n, const std::string& what) {
   if (n.IsScalar()) return Curve::constant(doc.as_number(n, what));
+  if (n.IsMap() && n["compressions"]) return compressions_curve(doc, n, what);
   if (n.IsMap()) {
     doc.allow_keys(n, {"breathing", "period", "inspiration", "cycles"}, what);
     const std::string kind = doc.as_string(doc.required(n, "breathing", what), what + ".breathing");
@@ -225,7 +253,41 @@ AirwaySpec read_airway(const YamlDocument& doc, const YAML::Node& n, std::size_t
   doc.allow_keys(n, {"set", "resistance", "schedule"}, what);
   a.set = doc.as_string(doc.required(n, "set", what), what + ".set");
   if (n["resistance"]) a.resistance = positive(doc, n["resistance"], what + ".resistance (cmH2O s/L)", true) * kCmH2OInMPa * 1e-6;
-  if (const YAML::Node sch = n["schedule"]) {
+  if (const YAML::Node sch = n["schedule"]; sch && (sch.IsScalar() || sch.IsMap())) {
+    // a schedule of the thesis's CPR study by name: `occluded_open`, or with its times,
+    // {cpr: occluded_open_occluded_open, compression: 0.3, hold: 0.15}
+    std::string name;
+    double compression = 0.3, hold = 0.15, period = 0;
+    long long cycles = 1;
+    if (sch.IsScalar()) {
+      name = doc.as_string(sch, what + ".schedule");
+    } else {
+      doc.allow_keys(sch, {"cpr", "compression", "hold", "cycles", "period"}, what + ".schedule");
+      name = doc.as_string(doc.required(sch, "cpr", what + ".schedule"), what + ".schedule.cpr");
+      if (sch["compression"]) compression = positive(doc, sch["compression"], what + ".schedule.compression (s)");
+      if (sch["hold"]) hold = positive(doc, sch["hold"], what + ".schedule.hold (s)");
+      if (sch["cycles"]) {
+        cycles = doc.as_integer(sch["cycles"], what + ".schedule.cycles");
+        if (cycles < 1 || cycles > 1000) doc.fail(sch["cycles"], what + ".schedule.cycles must be 1..1000");
+        if (cycles > 1 && !sch["period"]) doc.fail(sch["cycles"], what + ".schedule.cycles: give the period of the compressions too (s)");
+      }
+      if (sch["period"]) {
+        period = positive(doc, sch["period"], what + ".schedule.period (s)");
+        if (period < 2 * compression + hold) doc.fail(sch["period"], fmt::format("{}.schedule.period must be at least the compression, its hold and its release ({} s)", what, 2 * compression + hold));
+      }
+    }
+    try {
+      a.schedule = cpr_airway_schedule(name, compression, hold);
+      // repeated every period: the state at each switch time of every compression
+      const auto one = a.schedule;
+      for (long long k = 1; k < cycles; ++k)
+        for (const auto& [t, open] : one) a.schedule.emplace_back(static_cast<double>(k) * period + t, open);
+    } catch (const std::invalid_argument&) {
+      std::string names;
+      for (const auto& k : cpr_airway_schedule_names()) names += (names.empty() ? "" : ", ") + k;
+      doc.fail(sch.IsScalar() ? sch : sch["cpr"], fmt::format("{}.schedule: '{}' is not a built-in schedule ({}); or give a list of [time, open|occluded]", what, name, names));
+    }
+  } else if (sch) {
     doc.require_sequence(sch, what + ".schedule (a list of [time, open|occluded])");
     double last = -std::numeric_limits<double>::infinity();
     for (const auto& e : sch) {
@@ -239,6 +301,21 @@ AirwaySpec read_airway(const YamlDocument& doc, const YAML::Node& n, std::size_t
     }
   }
   return a;
+}
+
+CirculationSpec read_circulation(const YamlDocument& doc, const YAML::Node& n, std::size_t index) {
+  CirculationSpec c;
+  const std::string what = fmt::format("circulation[{}]", index);
+  doc.require_map(n, what);
+  doc.allow_keys(n, {"name", "set", "tissue", "R1", "R2", "C"}, what);
+  c.name = doc.as_string(doc.required(n, "name", what), what + ".name");
+  c.set = doc.as_string(doc.required(n, "set", what), what + ".set");
+  if (n["tissue"]) c.tissue = doc.as_string(n["tissue"], what + ".tissue");
+  constexpr double kPaSPerMl = 1e-9, kMlPerPa = 1e9;  // in MPa s / mm^3 and mm^3 / MPa
+  c.circuit.r1 = positive(doc, doc.required(n, "R1", what), what + ".R1 (Pa s/ml)") * kPaSPerMl;
+  c.circuit.r2 = positive(doc, doc.required(n, "R2", what), what + ".R2 (Pa s/ml)") * kPaSPerMl;
+  c.circuit.compliance = positive(doc, doc.required(n, "C", what), what + ".C (ml/Pa)") * kMlPerPa;
+  return c;
 }
 
 ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size_t index) {
@@ -255,10 +332,19 @@ ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size
 
 }  // namespace
 
+std::vector<std::pair<double, bool>> cpr_airway_schedule(const std::string& name, double compression, double hold) {
+  if (name == "open") return {{0.0, true}};
+  if (name == "occluded") return {{0.0, false}};
+  if (name == "open_occluded") return {{0.0, true}, {compression, false}};
+  if (name == "occluded_open") return {{0.0, false}, {compression, true}};
+  if (name == "occluded_open_occluded_open") return {{0.0, false}, {compression, true}, {compression + hold, false}, {2 * compression + hold, true}};
+  throw std::invalid_argument(name);
+}
+
 Scenario read_scenario(const YamlDocument& doc) {
   const YAML::Node root = doc.root();
   doc.require_map(root, "the scenario");
-  doc.allow_keys(root, {"pneuma_scenario", "name", "materials", "supports", "muscles", "loads", "airways", "contacts", "rest_state", "time", "solver", "outputs"},
+  doc.allow_keys(root, {"pneuma_scenario", "name", "materials", "supports", "muscles", "loads", "airways", "circulation", "contacts", "rest_state", "time", "solver", "outputs"},
                  "the scenario");
   const YAML::Node version = doc.required(root, "pneuma_scenario", "the scenario");
   if (doc.as_integer(version, "pneuma_scenario") != 1) doc.fail(version, "pneuma_scenario must be 1");
@@ -308,6 +394,17 @@ Scenario read_scenario(const YamlDocument& doc) {
     std::size_t i = 0;
     for (const auto& n : root["airways"]) s.airways.push_back(read_airway(doc, n, i++));
   }
+  if (root["circulation"]) {
+    doc.require_sequence(root["circulation"], "circulation");
+    std::size_t i = 0;
+    for (const auto& n : root["circulation"]) {
+      s.circulation.push_back(read_circulation(doc, n, i));
+      for (std::size_t k = 0; k < i; ++k)
+        if (s.circulation[k].name == s.circulation[i].name) doc.fail(n["name"], fmt::format("circulation[{}].name: '{}' is given twice", i, s.circulation[i].name));
+      ++i;
+    }
+  }
+
   if (root["contacts"]) {
     doc.require_sequence(root["contacts"], "contacts");
     std::size_t i = 0;
@@ -338,7 +435,7 @@ Scenario read_scenario(const YamlDocument& doc) {
   if (const YAML::Node v = root["solver"]) {
     doc.require_map(v, "solver");
     doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search", "reuse_tangent_below", "reuse_factors",
-                       "krylov_tolerance", "krylov_max_iterations", "refactorise_above"}, "solver");
+                       "krylov_tolerance", "krylov_max_iterations", "refactorise_above", "factorisation_cost"}, "solver");
     if (v["linear"]) s.linear = [&] {
       try {
         return mechanics::parse_linear_solver(doc.as_string(v["linear"], "solver.linear"), doc.where(v["linear"]) + ": solver.linear");
@@ -368,7 +465,12 @@ Scenario read_scenario(const YamlDocument& doc) {
     }
     if (v["refactorise_above"]) {
       s.krylov.refactorise_above = static_cast<int>(doc.as_integer(v["refactorise_above"], "solver.refactorise_above"));
-      if (s.krylov.refactorise_above < 0) doc.fail(v["refactorise_above"], "solver.refactorise_above must be >= 0 (GMRES iterations)");
+      if (s.krylov.refactorise_above < 0) doc.fail(v["refactorise_above"], "solver.refactorise_above must be >= 0 (GMRES iterations; 0: no cap)");
+    }
+    if (v["factorisation_cost"]) {
+      s.krylov.factorisation_cost = doc.as_number(v["factorisation_cost"], "solver.factorisation_cost");
+      if (!(s.krylov.factorisation_cost >= 0 && s.krylov.factorisation_cost <= 1e4))
+        doc.fail(v["factorisation_cost"], "solver.factorisation_cost must be in [0, 10000] (GMRES iterations one factorisation costs; 0: renew the factors only on refactorise_above)");
     }
   }
   if (const YAML::Node o = root["outputs"]) {

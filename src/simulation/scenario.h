@@ -62,6 +62,27 @@ struct AirwaySpec {
 };
 
 inline constexpr double kCmH2OInMPa = 98.0665e-6;
+inline constexpr double kMmHgInMPa = 133.322e-6;
+
+// The airway schedules of the thesis's CPR study (§5.1.2), for one compression of
+// `compression` s, a hold of `hold` s at depth and a release of `release` s: open; occluded;
+// open during the compression, then occluded; occluded, then open; and occluded during the
+// compression, open during the hold, occluded during the release, open after it. Throws
+// std::invalid_argument for another name.
+std::vector<std::pair<double, bool>> cpr_airway_schedule(const std::string& name, double compression, double hold);
+inline const std::vector<std::string>& cpr_airway_schedule_names() {
+  static const std::vector<std::string> names{"open", "occluded", "open_occluded", "occluded_open", "occluded_open_occluded_open"};
+  return names;
+}
+
+// A three-element Windkessel (thesis §5.1.1, Fig. 5-2) that the fluid of a porous tissue (the
+// blood of the heart) leaves into through a node set: the preload and afterload circuits.
+struct CirculationSpec {
+  std::string name;             // e.g. afterload
+  std::string set;              // landmark node set, e.g. heart_outlet
+  std::string tissue = "heart"; // the porous material group whose fluid leaves
+  mechanics::Windkessel circuit;  // model units (the YAML gives Pa s/ml and ml/Pa)
+};
 
 // Frictionless sliding across a face set of the conforming mesh (e.g. `contact`: the diaphragm
 // on the chest wall). The faces point out of the slave body into the master body; the builder
@@ -82,6 +103,7 @@ struct Scenario {
   std::vector<MuscleSpec> muscles;
   std::vector<LoadSpec> loads;
   std::vector<AirwaySpec> airways;
+  std::vector<CirculationSpec> circulation;
   std::vector<ContactSpec> contacts;
   // The reference geometry is taken to be in equilibrium under this pleural pressure (MPa; the
   // end-expiratory state, thesis §4.1.2): computed pressures are changes from it, and the

@@ -86,6 +86,7 @@ void run(StageContext& ctx) {
   fp.line_offset_mm = p["line_offset_mm"];
   fp.hilum_radius_mm = p["hilum_radius_mm"];
   fp.sternal_load_half_width_mm = p["sternal_load_half_width_mm"];
+  fp.heart_outlet_depth_mm = p["heart_outlet_depth_mm"];
   log::info("{} nodes, {} tetrahedra: fibres, fragments, activation, landmarks", mesh.points.size(), mesh.tets.size());
   std::optional<LabelVolume> tissue;
   if (ctx.has_input("tissue")) tissue = imaging::read_labels(ctx.input("tissue"));

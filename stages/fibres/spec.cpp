@@ -7,7 +7,7 @@ const StageSpec& fibres_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "fibres",
-      .version = "3",  // 3: inner_thorax_surface oriented out of the chest wall
+      .version = "4",  // 3: inner_thorax_surface oriented out of the chest wall; 4: heart_outlet
       .summary = "muscle identity, fibre directions, fragments, activation maps and landmarks on the mesh, from anatomy rules",
       .inputs =
           {
@@ -30,6 +30,7 @@ const StageSpec& fibres_stage_spec() {
               {.name = "line_offset_mm", .type = T::Number, .default_json = "30", .help = "L2 (ventral) and L3 (dorsal) offsets from L1 in plane Z (mm)", .min = 1, .max = 100},
               {.name = "hilum_radius_mm", .type = T::Number, .default_json = "15", .help = "radius of the airway-opening node set around each hilum (mm)", .min = 1, .max = 60},
               {.name = "sternal_load_half_width_mm", .type = T::Number, .default_json = "25", .help = "half width of the CPR loading patch over the lower sternum (mm)", .min = 5, .max = 100},
+              {.name = "heart_outlet_depth_mm", .type = T::Number, .default_json = "15", .help = "CPR: the heart's outlet node set, its nodes this far below its top (mm)", .min = 1, .max = 100},
           },
   };
   return spec;

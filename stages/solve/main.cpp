@@ -19,6 +19,7 @@
 #include "render/line_chart.h"
 #include "render/mesh_render.h"
 #include "simulation/breathing_probes.h"
+#include "simulation/circulation_probes.h"
 #include "simulation/solve_case.h"
 
 namespace fs = std::filesystem;
@@ -112,6 +113,34 @@ void write_breathing_charts(const std::vector<std::pair<double, simulation::Brea
   if (!pressures.series.empty()) render::render_line_chart(pressures, dir / "breathing_pressures.png");
 }
 
+// The CPR curves over time (like the thesis's Fig. 5-6 and 5-8): the heart's volume change and
+// the volumes into the circuits; the heart's and the compliances' pressures.
+void write_circulation_charts(const std::vector<std::pair<double, simulation::CirculationSample>>& rows, const std::vector<std::string>& names,
+                              const fs::path& dir) {
+  render::LineChart volumes{"Heart volume", "time (s)", "volume (mL)", {}, 900, 600, false};
+  render::LineChart pressures{"Pressure in the heart and the circuits", "time (s)", "pressure (mmHg)", {}, 900, 600, false};
+  render::ChartSeries heart{"heart volume change", {}, {}}, heart_p{"heart (mean blood pressure)", {}, {}};
+  std::vector<render::ChartSeries> into(names.size()), pc(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    into[i].name = "into " + names[i];
+    pc[i].name = names[i] + " compliance";
+  }
+  for (const auto& [t, c] : rows) {
+    heart.x.push_back(t), heart.y.push_back(c.heart_volume_change_mL);
+    heart_p.x.push_back(t), heart_p.y.push_back(c.heart_pressure_mmHg);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      into[i].x.push_back(t), into[i].y.push_back(c.volume_mL[i]);
+      pc[i].x.push_back(t), pc[i].y.push_back(c.compliance_pressure_mmHg[i]);
+    }
+  }
+  volumes.series = {heart};
+  volumes.series.insert(volumes.series.end(), into.begin(), into.end());
+  pressures.series = {heart_p};
+  pressures.series.insert(pressures.series.end(), pc.begin(), pc.end());
+  render::render_line_chart(volumes, dir / "circulation_volumes.png");
+  render::render_line_chart(pressures, dir / "circulation_pressures.png");
+}
+
 void run(StageContext& ctx) {
   const auto t_start = Clock::now();
   simulation::SolveCase input = simulation::read_solve_case(ctx.input("model"), ctx.input("landmarks"), ctx.input("scenario"));
@@ -134,16 +163,20 @@ void run(StageContext& ctx) {
   for (const auto& p : probes) csv += fmt::format(",{0}_ux_mm,{0}_uy_mm,{0}_uz_mm", p.name);
   simulation::BreathingProbes breathing(pb, built.labels, sc.rest_pleural_pressure);
   if (breathing.active()) csv += simulation::BreathingProbes::csv_header();
+  simulation::CirculationProbes circulation(pb);
+  if (circulation.active()) csv += circulation.csv_header();
   csv += "\n";
-  auto probe_row = [&](double t, int step, const MechanicsState& s, const simulation::BreathingSample& b) {
+  auto probe_row = [&](double t, int step, const MechanicsState& s, const simulation::BreathingSample& b, const simulation::CirculationSample& c) {
     csv += fmt::format("{:.9g},{}", t, step);
     for (const auto& p : probes)
-      for (int c = 0; c < 3; ++c) csv += fmt::format(",{:.9g}", s.u(3 * p.node + c));
+      for (int k = 0; k < 3; ++k) csv += fmt::format(",{:.9g}", s.u(3 * p.node + k));
     if (breathing.active()) csv += simulation::BreathingProbes::csv_row(b);
+    if (circulation.active()) csv += circulation.csv_row(c);
     csv += "\n";
   };
   MechanicsState state = pb.initial_state();
-  probe_row(0, 0, state, breathing.at_rest());
+  probe_row(0, 0, state, breathing.at_rest(), circulation.at_rest());
+  std::vector<std::pair<double, simulation::CirculationSample>> circulation_rows{{0.0, circulation.at_rest()}};
   std::vector<std::pair<double, simulation::BreathingSample>> breathing_rows{{0.0, breathing.at_rest()}};
   MechanicsState last_converged = state;
   nlohmann::json steps = nlohmann::json::array();
@@ -160,9 +193,16 @@ void run(StageContext& ctx) {
     if (breathing.active())
       log::info("  lung volume {:+.1f} mL, air in {:+.1f} mL, alveolar {:+.3f} cmH2O, pleural {:+.3f} cmH2O (pleural layer volume {:+.3f} %)",
                 b.lung_volume_change_mL, b.air_in_mL, b.alveolar_pressure_cmH2O, b.pleural_pressure_cmH2O, b.pleural_volume_change_percent);
+    const simulation::CirculationSample c = circulation.active() ? circulation.step(s, StepTime(r.time, r.dt, &last_converged)) : simulation::CirculationSample{};
+    if (circulation.active()) {
+      std::string flows;
+      for (std::size_t i = 0; i < c.flow_mL_s.size(); ++i) flows += fmt::format(", {} {:+.1f} mL/s", circulation.circuit_names()[i], c.flow_mL_s[i]);
+      log::info("  heart volume {:+.2f} mL, heart pressure {:+.2f} mmHg{}", c.heart_volume_change_mL, c.heart_pressure_mmHg, flows);
+      circulation_rows.emplace_back(r.time, c);
+    }
     last_converged = s;
     if (breathing.active()) breathing_rows.emplace_back(r.time, b);
-    probe_row(r.time, r.step, s, b);
+    probe_row(r.time, r.step, s, b, c);
     nlohmann::json its = nlohmann::json::array();
     for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}, {"gmres_iterations", it.linear_iterations}});
     steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
@@ -230,6 +270,7 @@ void run(StageContext& ctx) {
   if (ctx.has_output("pictures")) {
     write_pictures(built, pb, state, ctx.output("pictures"));
     if (breathing.active()) write_breathing_charts(breathing_rows, breathing.has_lungs(), breathing.has_pleura(), ctx.output("pictures"));
+    if (circulation.active()) write_circulation_charts(circulation_rows, circulation.circuit_names(), ctx.output("pictures"));
   }
   log::info("time: assembly {:.1f} s, factorisation {:.1f} s ({} times), solves {:.1f} s{}, total {:.1f} s", run.newton_times.assembly_s, lt.factorise_s,
             lt.factorisations, lt.solve_s,

@@ -287,3 +287,84 @@ TEST(SolveStage, AirwayErrorsNameTheLineOrTheSet) {
   EXPECT_NE(r.output.find("materials.lung.permeability"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "probes.csv")) << "nothing written";
 }
+
+namespace {
+
+// The lung block's model with the upper half the heart instead, its nodes on the x = 20 face
+// the heart's outlet.
+void write_heart_model(const fs::path& dir) {
+  write_lung_model(dir);
+  meshing::TetMesh m = io::read_mesh_vtu(dir / "model.vtu");
+  for (auto& l : m.tet_label)
+    if (l == schema::kLungLeft) l = schema::kHeart;
+  io::write_mesh_vtu(m, dir / "model.vtu");
+  nlohmann::json lm = nlohmann::json::parse(test::read_text(dir / "landmarks.json"));
+  lm["heart_outlet"] = lm["airway_opening_left"];
+  lm.erase("airway_opening_left");
+  test::write_text(dir / "landmarks.json", lm.dump());
+}
+
+const char* kHeartScenario = R"(pneuma_scenario: 1
+name: heart block
+materials:
+  bone: {law: neo_hookean, mu: 5.18, lambda: 10.05}
+  heart: {law: porous_neo_hookean, mu: 0.21, lambda: 0.32, permeability: 1.0e9}
+supports:
+  - {set: fixed_end}
+loads:
+  - {type: pressure, set: top, kpa: 2, curve: [[0, 0], [0.3, 1], [0.6, 0]]}
+circulation:
+  - {name: afterload, set: heart_outlet, R1: 10, R2: 160, C: 0.016}
+  - {name: preload, set: heart_outlet, R1: 3.466, R2: 12, C: 0.016}
+time: {end: 1, step: 0.05, max_step: 0.05}
+)";
+
+}  // namespace
+
+// A porous heart block squeezed from above and released pumps blood into its two Windkessels
+// and takes it back: the circulation columns of probes.csv, coupled conservation (the heart's
+// volume change is minus the volume that went into the circuits) at every step, and the charts.
+TEST(SolveStage, SqueezedHeartPumpsIntoItsCircuitsAndConservesTheBlood) {
+  TempDir dir;
+  write_heart_model(dir.path());
+  const ProcessResult r = solve_with_pictures(dir, kHeartScenario);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream csv(dir / "out" / "probes.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "time_s,step,heart_volume_change_mL,heart_pressure_mmHg,afterload_flow_mL_s,afterload_volume_mL,afterload_compliance_pressure_mmHg,"
+            "preload_flow_mL_s,preload_volume_mL,preload_compliance_pressure_mmHg");
+  double least = 0, worst = 0, peak_pressure = 0;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 10u) << line;
+    ++rows;
+    least = std::min(least, v[2]);
+    peak_pressure = std::max(peak_pressure, v[3]);
+    worst = std::max(worst, std::abs(v[2] + v[5] + v[8]));
+  }
+  EXPECT_EQ(rows, 21);
+  EXPECT_LT(least, -1e-3) << "the squeezed heart lost blood";
+  EXPECT_GT(peak_pressure, 0) << "and its pressure rose";
+  EXPECT_LT(worst, 1e-6 * std::abs(least)) << "the blood that left is in the circuits";
+  for (const char* png : {"circulation_volumes.png", "circulation_pressures.png"}) EXPECT_GT(fs::file_size(dir / "out" / "pictures" / png), 1000u) << png;
+}
+
+TEST(SolveStage, CirculationErrorsNameTheCircuit) {
+  TempDir dir;
+  write_heart_model(dir.path());
+  ProcessResult r = solve(dir, replaced(kHeartScenario, "law: porous_neo_hookean, mu: 0.21, lambda: 0.32, permeability: 1.0e9", "law: neo_hookean, mu: 0.21, lambda: 0.32"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("circulation 'afterload': tissue 'heart' is not porous"), std::string::npos) << r.output;
+  r = solve(dir, replaced(kHeartScenario, "set: heart_outlet, R1: 10", "set: bone_end, R1: 10"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("circulation 'afterload': none of the nodes of 'bone_end' is on the heart"), std::string::npos) << r.output;
+  r = solve(dir, replaced(kHeartScenario, "R2: 160", "R2: -160"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("scenario.yaml:11:54: circulation[0].R2 (Pa s/ml) must be > 0"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "probes.csv")) << "nothing written";
+}

@@ -7,12 +7,16 @@
 //    skeleton in uniaxial strain, and the expelled volume equal to the fluid that left;
 //  - an outlet resistance alone: a porous body behind a resistance R is a lumped R-C circuit,
 //    p(t) = P exp(-t / RC) with C = V / K (K the drained bulk modulus), and the fluid volume
-//    that left equals the body's volume change (air mass conservation).
+//    that left equals the body's volume change (air mass conservation);
+//  - a three-element Windkessel outlet (the CPR circulation, thesis §5.1.1) under a step and
+//    a ramp in flow against the circuit's analytic response, and the volume balance of the
+//    coupling.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
+#include "core/error.h"
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/solver/krylov_reuse_solver.h"
 #include "mechanics/solver/time_stepper.h"
@@ -93,12 +97,12 @@ struct Recorded {
   LinearSolverTimes solver_times;
 };
 
-Recorded run(const MechanicsProblem& pb, TimeSettings time, NewtonSettings newton = {}, bool reuse_factors = false) {
+Recorded run(const MechanicsProblem& pb, TimeSettings time, NewtonSettings newton = {}, bool reuse_factors = false, KrylovSettings krylov = {}) {
   Recorded rec;
   MechanicsState s = pb.initial_state();
   MechanicsState last = s;
   std::unique_ptr<LinearSolver> solver = make_linear_solver(LinearSolverKind::Umfpack, false);
-  if (reuse_factors) solver = std::make_unique<KrylovReuseSolver>(std::move(solver), KrylovSettings{});
+  if (reuse_factors) solver = std::make_unique<KrylovReuseSolver>(std::move(solver), krylov);
   StepCallbacks cb;
   cb.converged = [&](const StepRecord& step, const MechanicsState& now, bool output) {
     for (int k = 0; k < static_cast<int>(pb.model().outlets.size()); ++k) rec.outflow += pb.outlet_outflow(now, StepTime(step.time, step.dt, &last), k);
@@ -189,21 +193,30 @@ TEST(Biphasic, KeptFactorsGiveTheDirectSolversConsolidation) {
   time.growth = 1.2;
   time.easy_iterations = 10;
   for (double x : {0.01, 0.1, 0.5}) time.output_times.push_back(x * tc);
-  const Recorded direct = run(pb, time), kept = run(pb, time, {}, true);
+  KrylovSettings tight;
+  tight.tolerance = 1e-10;
+  const Recorded direct = run(pb, time), kept = run(pb, time, {}, true), kept_tight = run(pb, time, {}, true, tight);
   ASSERT_TRUE(direct.run.completed) << direct.run.failure;
-  ASSERT_TRUE(kept.run.completed) << kept.run.failure;
-  double worst = 0;
-  for (const auto& [t, s] : direct.at) {
-    const MechanicsState& r = kept.at.at(t);
-    worst = std::max(worst, (s.p - r.p).cwiseAbs().maxCoeff() / P);
-    worst = std::max(worst, (s.u - r.u).cwiseAbs().maxCoeff() / (P * H / (lambda + 2 * mu)));
+  for (const Recorded* k : {&kept, &kept_tight}) {
+    ASSERT_TRUE(k->run.completed) << k->run.failure;
+    double worst = 0;
+    for (const auto& [t, s] : direct.at) {
+      const MechanicsState& r = k->at.at(t);
+      worst = std::max(worst, (s.p - r.p).cwiseAbs().maxCoeff() / P);
+      worst = std::max(worst, (s.u - r.u).cwiseAbs().maxCoeff() / (P * H / (lambda + 2 * mu)));
+    }
+    const bool is_tight = k == &kept_tight;
+    std::printf("kept factors, GMRES to %.0e: %d factorisations (direct: %d), %d GMRES iterations, largest difference %.2e (of P, of the final settlement)\n",
+                is_tight ? tight.tolerance : KrylovSettings{}.tolerance, k->solver_times.factorisations, direct.solver_times.factorisations,
+                k->solver_times.krylov_iterations, worst);
+    // to 1e-10 the solves are the direct ones; to the default 1e-4 (an inexact Newton) the
+    // converged states differ by no more than Newton's own tolerances allow
+    EXPECT_LT(worst, is_tight ? 1e-6 : 1e-5);
+    EXPECT_EQ(k->run.steps.size(), direct.run.steps.size()) << "the same steps";
+    EXPECT_LT(k->solver_times.factorisations * 4, direct.solver_times.factorisations) << "the point: far fewer factorisations";
+    EXPECT_GT(k->solver_times.krylov_iterations, 0);
   }
-  std::printf("kept factors: %d factorisations (direct: %d), %d GMRES iterations, largest difference %.2e (of P, of the final settlement)\n",
-              kept.solver_times.factorisations, direct.solver_times.factorisations, kept.solver_times.krylov_iterations, worst);
-  EXPECT_LT(worst, 1e-6);
-  EXPECT_EQ(kept.run.steps.size(), direct.run.steps.size()) << "the same steps";
-  EXPECT_LT(kept.solver_times.factorisations * 4, direct.solver_times.factorisations) << "the point: far fewer factorisations";
-  EXPECT_GT(kept.solver_times.krylov_iterations, 0);
+  EXPECT_LT(kept.solver_times.krylov_iterations, kept_tight.solver_times.krylov_iterations);
 }
 
 // Load applied in a step of 1e-6 of the consolidation time: the undrained limit, in which the
@@ -455,4 +468,146 @@ TEST(Biphasic, OccludedThenOpenAirwayHoldsThenReleasesTheAir) {
   const double lost = V - deformed_volume(m, end);
   EXPECT_NEAR(rec.outflow, lost, 1e-6 * lost);
   EXPECT_NEAR(lost, V * P / K, 0.01 * V * P / K);
+}
+
+namespace {
+
+// A porous cube [0, L]^3 in a rigid, impermeable box (rollers on five faces) whose top z = L
+// is pushed down by a prescribed displacement d(t); every node is an outlet into a Windkessel.
+// With a permeability high enough that the pore pressure is uniform, the mixture being
+// incompressible, the flow into the circuit is Q = L^2 d'(t) whatever the skeleton does.
+struct PushedCube {
+  FeModel model;
+  double volume = 0;
+};
+
+PushedCube pushed_cube(double L, const Curve& push_mm, const Windkessel& w) {
+  PushedCube c;
+  const test::StructuredMesh mesh = test::box_mesh(2, Eigen::Vector3d(L, L, L));
+  // the circuit's R1 (1e-8 MPa s/mm^3) is small: the pore pressure is uniform to 1e-3 only when
+  // the cube's Darcy resistance L / (k L^2) = 1e-11 is far below it
+  c.model = test::single_law_model(mesh.points, mesh.tets, porous_law(0.3, 0.5, 1e10), "heart");
+  c.volume = L * L * L;
+  test::add_symmetry_supports(c.model);
+  for (int axis = 0; axis < 2; ++axis) {
+    FixedSupport roller{"roller", mesh.nodes_on(axis, 1), {axis == 0, axis == 1, false}};  // nodes_on takes the unit cube's coordinate
+    c.model.supports.push_back(roller);
+  }
+  FixedSupport push{"push", mesh.nodes_on(2, 1), {false, false, true}};
+  push.displacement = Eigen::Vector3d(0, 0, -1);
+  push.scale = push_mm;
+  c.model.supports.push_back(push);
+  FluidOutlet out;
+  out.name = "aorta";
+  for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v) out.nodes.push_back(v);
+  out.windkessel = w;
+  c.model.outlets.push_back(out);
+  return c;
+}
+
+// the afterload circuit of thesis §5.1.1 in the model's units: R in Pa s/ml = 1e-9 MPa s/mm^3,
+// C in ml/Pa = 1e9 mm^3/MPa
+const Windkessel kAfterload{10e-9, 160e-9, 0.016e9};
+
+TimeSettings fixed_steps(double end, double dt) {
+  TimeSettings time;
+  time.end_time = end;
+  time.initial_step = dt;
+  time.max_step = dt;
+  time.extrapolate = false;
+  for (int n = 1; n * dt <= end * (1 + 1e-12); ++n) time.output_times.push_back(n * dt);
+  return time;
+}
+
+}  // namespace
+
+// A step in flow Q0 from t = 0 to tau = R2 C, then none: p_c = Q0 R2 (1 - exp(-t / tau)) and
+// the outlet pressure p = p_c + R1 Q0 while it flows; afterwards p = p_c, draining through R2
+// as exp(-(t - tau) / tau).
+TEST(Windkessel, AStepInFlowGivesTheThreeElementCircuitsResponse) {
+  const Windkessel& w = kAfterload;
+  const double L = 10, tau = w.r2 * w.compliance, rate = 0.05 * L / tau;  // 5 % of the height per tau
+  const double Q0 = L * L * rate;                                          // mm^3 / s
+  const PushedCube cube = pushed_cube(L, Curve({{0, 0}, {tau, rate * tau}}, "push"), w);
+  const MechanicsProblem pb(cube.model);
+  const double dt = tau / 200;
+  const Recorded rec = run(pb, fixed_steps(2 * tau, dt));
+  ASSERT_TRUE(rec.run.completed) << rec.run.failure;
+  double worst = 0, worst_discrete = 0, pc_discrete = 0;
+  const double scale = Q0 * (w.r1 + w.r2);
+  for (const auto& [t, s] : rec.at) {
+    const bool flowing = t <= tau * (1 + 1e-9);
+    const double Q = flowing ? Q0 : 0;
+    pc_discrete = (w.compliance * pc_discrete + dt * Q) / (w.compliance + dt / w.r2);  // backward Euler, same steps
+    const double pc = flowing ? Q0 * w.r2 * (1 - std::exp(-t / tau)) : Q0 * w.r2 * (1 - std::exp(-1.0)) * std::exp(-(t - tau) / tau);
+    const double p = pc + w.r1 * Q;
+    ASSERT_EQ(s.circuit.size(), 1);
+    worst = std::max({worst, std::abs(s.circuit(0) - pc) / scale, std::abs(s.p.mean() - p) / scale});
+    worst_discrete = std::max(worst_discrete, std::abs(s.circuit(0) - pc_discrete) / scale);
+    EXPECT_LT(s.p.maxCoeff() - s.p.minCoeff(), 1e-3 * scale) << "t = " << t << ": the pore pressure should be uniform";
+  }
+  std::printf("Windkessel, step in flow: max |p - analytic| / (Q0 (R1 + R2)) = %.4f, |p_c - backward Euler| = %.1e (dt = tau/200)\n", worst,
+              worst_discrete);
+  EXPECT_LT(worst_discrete, 1e-6);
+  EXPECT_LT(worst, 0.01);
+  // the volume that left through R1 is the volume the cube lost, to solver tolerance
+  const double lost = cube.volume - deformed_volume(cube.model, rec.at.rbegin()->second);
+  EXPECT_NEAR(lost, Q0 * tau, 1e-9 * lost);
+  EXPECT_NEAR(rec.outflow, lost, 1e-6 * lost);
+}
+
+// A ramp in flow Q = a t: p_c = a R2 (t - tau (1 - exp(-t / tau))), p = p_c + R1 a t.
+TEST(Windkessel, ARampInFlowGivesTheThreeElementCircuitsResponse) {
+  const Windkessel& w = kAfterload;
+  const double L = 10, tau = w.r2 * w.compliance, end = 1.5 * tau;
+  const double depth = 0.05 * L;                 // pushed in by the end, d = depth (t / end)^2
+  const double a = L * L * 2 * depth / (end * end);  // Q = L^2 d'(t) = a t
+  const int steps = 300;
+  const double dt = end / steps;
+  std::vector<std::pair<double, double>> curve;
+  for (int n = 0; n <= steps; ++n) curve.emplace_back(n * dt, depth * (n * dt / end) * (n * dt / end));
+  const PushedCube cube = pushed_cube(L, Curve(curve, "push"), w);
+  const MechanicsProblem pb(cube.model);
+  const Recorded rec = run(pb, fixed_steps(end, dt));
+  ASSERT_TRUE(rec.run.completed) << rec.run.failure;
+  const double scale = a * end * (w.r1 + w.r2);
+  double worst = 0;
+  for (const auto& [t, s] : rec.at) {
+    const double pc = a * w.r2 * (t - tau * (1 - std::exp(-t / tau)));
+    worst = std::max({worst, std::abs(s.circuit(0) - pc) / scale, std::abs(s.p.mean() - (pc + w.r1 * a * t)) / scale});
+  }
+  std::printf("Windkessel, ramp in flow: max |p - analytic| / (a T (R1 + R2)) = %.4f (dt = T/%d)\n", worst, steps);
+  EXPECT_LT(worst, 0.01);
+  const double lost = cube.volume - deformed_volume(cube.model, rec.at.rbegin()->second);
+  EXPECT_NEAR(rec.outflow, lost, 1e-6 * lost);
+}
+
+// Occluded, no fluid passes R1: the incompressible cube cannot be pushed in, and the compliance
+// keeps draining on its own; an invalid circuit is refused with the outlet's name.
+TEST(Windkessel, AnOccludedOutletHoldsTheVolumeAndBadParametersAreRefused) {
+  const Windkessel& w = kAfterload;
+  const double L = 10, tau = w.r2 * w.compliance;
+  PushedCube cube = pushed_cube(L, Curve::constant(0), w);
+  cube.model.supports.pop_back();  // the top free
+  SurfacePressure load{"squeeze", {}, 1e-3, Curve::ramp(0, tau / 100, 0, 1)};
+  load.triangles = test::box_mesh(2, Eigen::Vector3d(L, L, L)).faces_on(2, 1);  // the top
+  cube.model.pressures.push_back(load);
+  cube.model.outlets[0].schedule = {{0.0, false}};
+  const MechanicsProblem pb(cube.model);
+  const Recorded rec = run(pb, fixed_steps(tau / 10, tau / 100));
+  ASSERT_TRUE(rec.run.completed) << rec.run.failure;
+  const MechanicsState& end = rec.at.rbegin()->second;
+  EXPECT_NEAR(deformed_volume(cube.model, end), cube.volume, 1e-8 * cube.volume);
+  EXPECT_NEAR(end.p.mean(), 1e-3, 1e-6) << "the pore fluid carries the load";
+  EXPECT_NEAR(end.circuit(0), 0, 1e-15);
+  EXPECT_EQ(rec.outflow, 0);
+
+  FeModel bad = cube.model;
+  bad.outlets[0].windkessel->compliance = 0;
+  try {
+    const MechanicsProblem refused(bad);
+    FAIL() << "a zero compliance was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("outlet 'aorta'"), std::string::npos) << e.what();
+  }
 }

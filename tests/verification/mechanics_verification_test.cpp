@@ -292,8 +292,8 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidual) {
 
 // The same for the breathing couplings: a porous (biphasic) block half of whose elements are an
 // incompressible mixed solid sharing its nodes (two pressure fields there), a step with flow
-// from a different previous state, a resistive outlet, and a second block in penalty contact
-// on its top, several slave nodes penetrating.
+// from a different previous state, a resistive outlet, a Windkessel outlet, and a second block
+// in penalty contact on its top, several slave nodes penetrating.
 TEST(MechanicsVerification, AssembledTangentMatchesTheResidualWithPoresOutletAndContact) {
   const auto lower = test::box_mesh(2, Eigen::Vector3d(10, 8, 6));
   const auto upper = test::structured_mesh(2, 2, 1, [](const Eigen::Vector3d& u) { return Eigen::Vector3d(1 + 7 * u.x(), 1 + 5 * u.y(), 6 + 3 * u.z()); });
@@ -326,6 +326,12 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidualWithPoresOutletAnd
     if (porous_node[static_cast<std::size_t>(v)]) out.nodes.push_back(v);
   out.resistance = 0.05;
   m.outlets.push_back(out);
+  FluidOutlet heart;  // a Windkessel on the y = 8 face: the compliance's pressure is an unknown too
+  heart.name = "heart";
+  for (int v : lower.nodes_on(1, 1))
+    if (porous_node[static_cast<std::size_t>(v)]) heart.nodes.push_back(v);
+  heart.windkessel = Windkessel{0.02, 0.3, 4.0};
+  m.outlets.push_back(heart);
   ContactPair c;
   c.name = "upper_on_lower";
   c.slave_faces = both.second(upper.faces_on(2, 0));
@@ -336,6 +342,8 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidualWithPoresOutletAnd
   MechanicsState s = pb.initial_state(), previous = pb.initial_state();
   for (Eigen::Index i = 0; i < s.u.size(); ++i) s.u(i) = 0.2 * std::sin(1.7 * static_cast<double>(i)), previous.u(i) = 0.1 * std::cos(0.7 * static_cast<double>(i));
   for (Eigen::Index i = 0; i < s.p.size(); ++i) s.p(i) = 0.01 * std::cos(0.9 * static_cast<double>(i)), previous.p(i) = 0.004 * std::sin(1.3 * static_cast<double>(i));
+  ASSERT_EQ(s.circuit.size(), 1);
+  s.circuit(0) = 0.006, previous.circuit(0) = 0.002;
   const StepTime when(1, 0.5, &previous);
   ASSERT_GT(pb.contact_state(s, 0).active, 2) << "some slave nodes must penetrate for the test to mean anything";
   EXPECT_GT(pb.pressure_nodes(), static_cast<int>(lower.points.size())) << "nodes shared by the two tissues carry two pressures";
@@ -447,4 +455,35 @@ TEST(MechanicsVerification, FreeContractionStretch) {
   std::cout << "free contraction: stretch " << l << ", from the 1D balance " << expected << "\n";
   EXPECT_NEAR(l, expected, 1e-7);
   EXPECT_LT(l, 0.9) << "a real shortening";
+}
+
+// Held steps after the load: nothing changes, so each starts at the residual the last step
+// converged to, near the rounding of the forces, which a tolerance relative to that residual
+// cannot get under. The time stepper's floor, a fraction of the largest first residual of the
+// run, lets them converge; without it (and with no absolute floor) they stagnate.
+TEST(MechanicsVerification, HeldStepsAfterTheLoadConvergeAtTheForcesRounding) {
+  MechanicsProblem pb(activated_pulled_block());  // activation and load ramp to 1 over [0, 1]
+  TimeSettings time;
+  time.end_time = 2;
+  time.initial_step = 0.25;
+  time.max_step = 0.25;
+  time.extrapolate = false;
+  time.max_cutbacks = 2;
+  NewtonSettings floored;
+  floored.force_floor = 0;
+  floored.residual_tol = 1e-12;  // below rounding once nothing changes
+  NewtonSettings unfloored = floored;
+  unfloored.rounding_floor = 0;
+  for (const NewtonSettings* cfg : {&floored, &unfloored}) {
+    MechanicsState s = pb.initial_state();
+    auto solver = make_linear_solver(LinearSolverKind::Umfpack, false);
+    const SolveRun run = run_time_steps(pb, s, *solver, time, *cfg, {});
+    if (cfg == &floored) {
+      EXPECT_TRUE(run.completed) << run.failure;
+      EXPECT_EQ(run.steps.size(), 8u);
+    } else {
+      EXPECT_FALSE(run.completed) << "without the floor a held step should stagnate";
+      EXPECT_NEAR(run.last_converged_time, 1.0, 1e-9) << run.failure;
+    }
+  }
 }

@@ -32,6 +32,7 @@ struct FibreParams {
   double line_offset_mm = 30;         // L2 ventral and L3 dorsal of L1 in plane Z
   double hilum_radius_mm = 15;        // airway-opening node set around the hilum
   double sternal_load_half_width_mm = 25;  // CPR loading patch over the lower sternum
+  double heart_outlet_depth_mm = 15;       // CPR: the heart's nodes this far below its top (the base, where the great vessels leave)
 };
 
 struct FibreModel {

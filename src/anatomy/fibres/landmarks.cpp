@@ -276,6 +276,20 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
     miss("sternal_loading", "no sternum in the mesh");
   }
 
+  // heart outlet: the base of the heart (its top), where the great vessels leave
+  const auto heart = ctx.nodes_of([](int l) { return l == schema::kHeart; });
+  if (heart.empty()) miss("heart_outlet", "no heart in the mesh");
+  else {
+    const double ztop = z_range(P, heart).second;
+    std::vector<int> set;
+    int top = heart.front();
+    for (int v : heart) {
+      if (P[static_cast<std::size_t>(v)].z() >= ztop - p.heart_outlet_depth_mm) set.push_back(v);
+      if (P[static_cast<std::size_t>(v)].z() > P[static_cast<std::size_t>(top)].z()) top = v;
+    }
+    out["heart_outlet"] = {{"top", node(m, top)}, {"nodes", set}};
+  }
+
   // fixed vertebral nodes: the bottom of the lowest vertebra
   const auto vert = ctx.nodes_of([](int l) { return schema::is_vertebra(static_cast<std::uint8_t>(l)); });
   if (vert.empty()) miss("fixed_vertebral", "no vertebra in the mesh");

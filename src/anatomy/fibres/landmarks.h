@@ -12,6 +12,8 @@
 //   airway_opening_{left,right} lung nodes within hilum_radius_mm of the hilum (the lung's most
 //                              medial surface point at mid-height)
 //   sternal_loading            outer-surface triangles over the lower sternum (CPR)
+//   heart_outlet               heart nodes within heart_outlet_depth_mm of its top: the base,
+//                              where the great vessels leave (CPR: the circulation's outlet)
 //   fixed_vertebral            nodes on the lowest 5 mm of the lowest vertebra
 //   lower_diaphragm_surface    diaphragm | abdomen triangles (abdominal pressure)
 //   inner_thorax_surface       non-lung | pleural layer triangles (pleural pressure, thorax-only)

@@ -2,6 +2,7 @@
 // Everything the mechanics solve needs to know about the body, independent of any file format:
 // reference geometry, per-element constitutive law, fibres and activation, supports and loads.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,10 +60,26 @@ struct SurfaceTraction {
 // pressure of its nodes is held at 0 (atmospheric); with a resistance R > 0 (MPa s / mm^3),
 // the total outflow is p / R, shared by the nodes (each carries n R), backward Euler like the
 // flow inside the lung, so the resistance is coupled implicitly.
+//
+// With a Windkessel the fluid leaves into a three-element circuit instead of the atmosphere
+// (thesis §5.1.1, Fig. 5-2): the outflow Q passes the characteristic resistance R1 into a node
+// of compliance C that drains through R2 to the reference pressure 0,
+//   p_outlet - p_c = R1 Q,   C dp_c/dt = Q - p_c / R2,
+// p_outlet the outlet nodes' pore pressure (each node carries (p - p_c) / (n R1)) and p_c an
+// unknown of the problem (MechanicsState::circuit), backward Euler, monolithic with the solid.
+// Closed (schedule), no fluid passes R1 and the compliance drains through R2 alone.
+struct Windkessel {
+  double r1 = 0;          // MPa s / mm^3
+  double r2 = 0;          // MPa s / mm^3
+  double compliance = 0;  // mm^3 / MPa
+};
+
 struct FluidOutlet {
   std::string name;
   std::vector<int> nodes;
   double resistance = 0;
+  std::optional<Windkessel> windkessel;
+  int law = -1;  // the porous law whose fluid leaves (at a node of two porous tissues); -1: the node's
   // (time, open) in increasing time: from each time on, until the next, the outlet is open or
   // not; before the first, as the first. Empty: open throughout. A step that ends at t is
   // computed with the state in force just before t (backward Euler over (t - dt, t]).

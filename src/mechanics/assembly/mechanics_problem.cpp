@@ -132,6 +132,34 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
       node_unknowns[v].push_back(p_free_.back());
     }
   }
+  // outlets: each node's pore-pressure unknown; a Windkessel adds its compliance's pressure
+  circuit_of_outlet_.assign(model_.outlets.size(), -1);
+  for (std::size_t k = 0; k < model_.outlets.size(); ++k) {
+    const FluidOutlet& o = model_.outlets[k];
+    if (!(o.resistance >= 0 && std::isfinite(o.resistance))) throw Error(fmt::format("outlet '{}': resistance must be a number >= 0", o.name));
+    if (o.windkessel) {
+      const Windkessel& w = *o.windkessel;
+      for (double v : {w.r1, w.r2, w.compliance})
+        if (!(v > 0 && std::isfinite(v))) throw Error(fmt::format("outlet '{}': the Windkessel's R1, R2 and C must be positive numbers", o.name));
+      if (o.resistance != 0) throw Error(fmt::format("outlet '{}': a resistance and a Windkessel at once (R1 is the Windkessel's resistance)", o.name));
+      if (o.nodes.empty()) throw Error(fmt::format("outlet '{}': a Windkessel needs outlet nodes", o.name));
+      circuit_of_outlet_[k] = static_cast<int>(circuit_free_.size());
+      circuit_free_.push_back(free_count_++);
+      is_displacement_.push_back(0);
+    }
+    std::vector<int> rows, index_in_p;
+    for (int v : o.nodes) {
+      int pi = -1;
+      if (v >= 0 && static_cast<std::size_t>(v) < n_nodes)
+        for (const auto& [law, index] : node_pressures_[static_cast<std::size_t>(v)])
+          if (model_.laws[static_cast<std::size_t>(law)].volumetric == Volumetric::Biphasic && (o.law < 0 || o.law == law)) pi = index;
+      if (pi < 0) throw Error(fmt::format("outlet '{}': node {} is not a node of {}", o.name, v, o.law < 0 ? std::string("a porous tissue") : "its porous tissue"));
+      rows.push_back(p_free_[static_cast<std::size_t>(pi)]);
+      index_in_p.push_back(pi);
+    }
+    outlet_rows_.push_back(std::move(rows));
+    outlet_p_.push_back(std::move(index_in_p));
+  }
   element_p_.assign(n_el, {-1, -1, -1, -1});
   for (std::size_t e = 0; e < n_el; ++e)
     if (model_.laws[static_cast<std::size_t>(model_.law_of[e])].has_pressure())
@@ -210,6 +238,22 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
       for (int r : rows) pattern_.insert(r, col) = 0.0;
   }
   pattern_.makeCompressed();
+  if (!circuit_free_.empty()) {  // a compliance's pressure couples with its outlet nodes' pressures
+    std::vector<Eigen::Triplet<double>> extra;
+    for (std::size_t k = 0; k < model_.outlets.size(); ++k) {
+      if (circuit_of_outlet_[k] < 0) continue;
+      const int c = circuit_free_[static_cast<std::size_t>(circuit_of_outlet_[k])];
+      extra.emplace_back(c, c, 0.0);
+      for (int r : outlet_rows_[k]) {
+        extra.emplace_back(r, c, 0.0);
+        extra.emplace_back(c, r, 0.0);
+      }
+    }
+    SparseMatrix links(free_count_, free_count_);
+    links.setFromTriplets(extra.begin(), extra.end());
+    pattern_ = SparseMatrix(pattern_ + links);  // the union of both patterns (Eigen keeps explicit zeros)
+    pattern_.makeCompressed();
+  }
   // Where each element's tangent entries go in K's value array, in the assembly's loop order.
   // Searching each column instead was 70 % of a tangent assembly on the chapter-2 model
   // (bench/factorisation.cpp: 0.57 s, 0.16 s without the scatter).
@@ -225,31 +269,20 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
     }
     scatter_start_[e + 1] = scatter_pos_.size();
   }
-  for (const auto& o : model_.outlets) {
-    if (!(o.resistance >= 0 && std::isfinite(o.resistance))) throw Error(fmt::format("outlet '{}': resistance must be a number >= 0", o.name));
-    std::vector<int> rows, index_in_p;
+  for (std::size_t k = 0; k < model_.outlets.size(); ++k) {
+    const FluidOutlet& o = model_.outlets[k];
     std::vector<std::vector<int>> entries;
-    for (int v : o.nodes) {
-      int pi = -1;
-      if (v >= 0 && static_cast<std::size_t>(v) < n_nodes)
-        for (const auto& [law, index] : node_pressures_[static_cast<std::size_t>(v)])
-          if (model_.laws[static_cast<std::size_t>(law)].volumetric == Volumetric::Biphasic) pi = index;
-      if (pi < 0) throw Error(fmt::format("outlet '{}': node {} is not a node of a porous tissue", o.name, v));
-      rows.push_back(p_free_[static_cast<std::size_t>(pi)]);
-      index_in_p.push_back(pi);
-    }
-    if (o.resistance == 0) {
+    if (o.resistance == 0 && !o.windkessel) {
       symmetric_ = false;
+      const auto& rows = outlet_rows_[k];
       std::vector<std::vector<int>> at(rows.size());
       std::vector<int> slot_of_row(static_cast<std::size_t>(free_count_), -1);
       for (std::size_t i = 0; i < rows.size(); ++i) slot_of_row[static_cast<std::size_t>(rows[i])] = static_cast<int>(i);
       for (int col = 0; col < free_count_; ++col)
-        for (int k = pattern_.outerIndexPtr()[col]; k < pattern_.outerIndexPtr()[col + 1]; ++k)
-          if (const int slot = slot_of_row[static_cast<std::size_t>(pattern_.innerIndexPtr()[k])]; slot >= 0) at[static_cast<std::size_t>(slot)].push_back(k);
+        for (int j = pattern_.outerIndexPtr()[col]; j < pattern_.outerIndexPtr()[col + 1]; ++j)
+          if (const int slot = slot_of_row[static_cast<std::size_t>(pattern_.innerIndexPtr()[j])]; slot >= 0) at[static_cast<std::size_t>(slot)].push_back(j);
       entries = std::move(at);
     }
-    outlet_rows_.push_back(std::move(rows));
-    outlet_p_.push_back(std::move(index_in_p));
     outlet_row_entries_.push_back(std::move(entries));
   }
   // colours
@@ -274,7 +307,8 @@ void MechanicsProblem::impose_supports(MechanicsState& s, double t) const {
 }
 
 MechanicsState MechanicsProblem::initial_state() const {
-  return {Eigen::VectorXd::Zero(static_cast<Eigen::Index>(3 * model_.points.size())), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pressure_node_.size()))};
+  return {Eigen::VectorXd::Zero(static_cast<Eigen::Index>(3 * model_.points.size())), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pressure_node_.size())),
+          Eigen::VectorXd::Zero(static_cast<Eigen::Index>(circuit_free_.size()))};
 }
 
 double MechanicsProblem::activation(int e, double t) const {
@@ -499,7 +533,7 @@ AssemblyReport MechanicsProblem::assemble(const MechanicsState& s, const StepTim
   // outlet holds the pressure at 0 (its rows become p = 0, scaled like the row's diagonal)
   for (std::size_t k = 0; k < model_.outlets.size(); ++k) {
     const FluidOutlet& o = model_.outlets[k];
-    if (!o.is_open(t)) continue;
+    if (!o.is_open(t) || o.windkessel) continue;
     const auto& rows = outlet_rows_[k];
     const double g = outlet_node_conductance(static_cast<int>(k), t) * when.dt;
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -520,6 +554,7 @@ AssemblyReport MechanicsProblem::assemble(const MechanicsState& s, const StepTim
       R(row) = scale * p;
     }
   }
+  assemble_circuits(s, when, R, K);
   double ru = 0, rp = 0;
   for (int i = 0; i < free_count_; ++i) (is_displacement_[static_cast<std::size_t>(i)] ? ru : rp) += R(i) * R(i);
   rep.residual_u_norm = std::sqrt(ru);
@@ -532,6 +567,40 @@ void MechanicsProblem::apply(MechanicsState& s, const Eigen::VectorXd& dx, doubl
   for (std::size_t k = 0; k < u_free_.size(); ++k)
     if (u_free_[k] >= 0) s.u(static_cast<Eigen::Index>(k)) += step * dx(u_free_[k]);
   for (std::size_t k = 0; k < p_free_.size(); ++k) s.p(static_cast<Eigen::Index>(k)) += step * dx(p_free_[k]);
+  for (std::size_t k = 0; k < circuit_free_.size(); ++k) s.circuit(static_cast<Eigen::Index>(k)) += step * dx(circuit_free_[k]);
+}
+
+// Windkessel outlets (fe_model.h), over the step (t - dt, t] in volumes (mm^3): each outlet
+// node's pressure row loses dt (p_i - p_c) / (n R1); the compliance's row is the balance
+//   sum_i dt (p_i - p_c) / (n R1) - C (p_c - p_c,previous) - dt p_c / R2 = 0,
+// signed so that the coupling block is symmetric and the compliance's diagonal negative,
+// like the pressure block of the porous elements.
+void MechanicsProblem::assemble_circuits(const MechanicsState& s, const StepTime& when, Eigen::VectorXd& R, SparseMatrix* K) const {
+  for (std::size_t k = 0; k < model_.outlets.size(); ++k) {
+    const int ci = circuit_of_outlet_[k];
+    if (ci < 0) continue;
+    const FluidOutlet& o = model_.outlets[k];
+    const Windkessel& w = *o.windkessel;
+    const int crow = circuit_free_[static_cast<std::size_t>(ci)];
+    const double pc = s.circuit(ci);
+    const double pc_before = when.previous ? when.previous->circuit(ci) : pc;
+    const double dt = when.previous ? when.dt : 0.0;
+    const double g = o.is_open(when.t) ? dt / (w.r1 * static_cast<double>(o.nodes.size())) : 0.0;
+    double balance = -w.compliance * (pc - pc_before) - dt * pc / w.r2;
+    for (std::size_t i = 0; i < outlet_rows_[k].size(); ++i) {
+      const int row = outlet_rows_[k][i];
+      const double flow = g * (s.p(outlet_p_[k][i]) - pc);
+      R(row) -= flow;
+      balance += flow;
+      if (K) {
+        add_entry(*K, row, row, -g);
+        add_entry(*K, row, crow, g);
+        add_entry(*K, crow, row, g);
+      }
+    }
+    R(crow) += balance;
+    if (K) add_entry(*K, crow, crow, -w.compliance - dt / w.r2 - g * static_cast<double>(outlet_rows_[k].size()));
+  }
 }
 
 ElementFields MechanicsProblem::element_fields(const MechanicsState& s, double t) const {
@@ -570,6 +639,13 @@ Eigen::Vector3d MechanicsProblem::support_reaction(const MechanicsState& s, doub
 double MechanicsProblem::outlet_outflow(const MechanicsState& s, const StepTime& when, int k) const {
   const FluidOutlet& o = model_.outlets.at(static_cast<std::size_t>(k));
   if (!o.is_open(when.t)) return 0;
+  if (o.windkessel) {
+    if (!when.previous) return 0;
+    const double pc = s.circuit(circuit_of_outlet_[static_cast<std::size_t>(k)]);
+    double sum = 0;
+    for (int pi : outlet_p_[static_cast<std::size_t>(k)]) sum += s.p(pi) - pc;
+    return when.dt * sum / (o.windkessel->r1 * static_cast<double>(o.nodes.size()));
+  }
   if (o.resistance > 0) {
     double sum = 0;
     for (int pi : outlet_p_[static_cast<std::size_t>(k)]) sum += s.p(pi);

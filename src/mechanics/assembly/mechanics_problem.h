@@ -24,6 +24,7 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 struct MechanicsState {
   Eigen::VectorXd u;  // 3 per node, mm
   Eigen::VectorXd p;  // per pressure node, MPa
+  Eigen::VectorXd circuit;  // per Windkessel outlet: the pressure at its compliance, MPa
 };
 
 // When an assembly is evaluated: the time, and for time-dependent (porous) elements the step
@@ -100,6 +101,8 @@ class MechanicsProblem {
   // the fluid volume (mm^3) that left through outlet `index` over the step that ended in s
   // (negative: it came in)
   double outlet_outflow(const MechanicsState& s, const StepTime& when, int index) const;
+  // the index in state.circuit of outlet `index`'s Windkessel, -1 if it has none
+  int circuit_index(int outlet) const { return circuit_of_outlet_.at(static_cast<std::size_t>(outlet)); }
 
  private:
   double activation(int element, double t) const;
@@ -138,6 +141,9 @@ class MechanicsProblem {
   std::vector<std::vector<int>> outlet_rows_, outlet_p_;
   std::vector<std::vector<SlaveNode>> slaves_;  // per contact pair
   std::vector<std::vector<std::vector<int>>> outlet_row_entries_;
+  std::vector<int> circuit_of_outlet_;  // per outlet: its index in state.circuit, -1 without a Windkessel
+  std::vector<int> circuit_free_;       // per circuit: its unknown
+  void assemble_circuits(const MechanicsState& s, const StepTime& when, Eigen::VectorXd& R, SparseMatrix* K) const;
 };
 
 }  // namespace pneuma::mechanics

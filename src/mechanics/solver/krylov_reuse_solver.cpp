@@ -82,6 +82,8 @@ bool KrylovReuseSolver::factorise(const Eigen::SparseMatrix<double, Eigen::ColMa
 
 bool KrylovReuseSolver::refactorise(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& K) {
   refactorise_next_ = false;
+  solves_on_factors_ = 0;
+  iterations_on_factors_ = 0;
   factored_ = direct_->factorise(K);
   factors_match_ = factored_;
   sum_times();
@@ -93,6 +95,8 @@ Eigen::VectorXd KrylovReuseSolver::solve(const Eigen::VectorXd& rhs) {
   if (factors_match_) {
     Eigen::VectorXd x = direct_->solve(rhs);
     sum_times();
+    ++solves_on_factors_;
+    iterations_on_factors_ += 1;
     return x;
   }
   const auto t0 = Clock::now();
@@ -104,7 +108,10 @@ Eigen::VectorXd KrylovReuseSolver::solve(const Eigen::VectorXd& rhs) {
   times_.krylov_s += since(t0);
   last_iterations_ = its;
   if (converged) {
-    if (its > cfg_.refactorise_above) refactorise_next_ = true;
+    ++solves_on_factors_;
+    iterations_on_factors_ += its;
+    const double mean_cost = (cfg_.factorisation_cost + iterations_on_factors_) / solves_on_factors_;
+    if ((cfg_.factorisation_cost > 0 && its > mean_cost) || (cfg_.refactorise_above > 0 && its > cfg_.refactorise_above)) refactorise_next_ = true;
     return x;
   }
   // the old factors no longer precondition this tangent: factorise it

@@ -11,14 +11,18 @@
 //
 // Rules (deterministic: iteration counts, never timings, decide):
 //   - the first tangent of a pattern is factorised;
-//   - a solve whose GMRES took more than `refactorise_above` iterations marks the factors as
-//     stale: the next tangent is factorised;
+//   - the factors are renewed when keeping them costs more than renewing: a solve whose GMRES
+//     took more iterations than the mean cost per solve since the last factorisation (the
+//     factorisation counted as `factorisation_cost` iterations, a solve on matching factors as
+//     one) marks them stale, and the next tangent is factorised. That is the renewal rule that
+//     minimises the long-run cost per solve when the iterations grow as the factors age;
+//   - so does a solve that took more than `refactorise_above` iterations (0: no such cap);
 //   - a GMRES that has not reached `tolerance` after `max_iterations` refactorises the
 //     tangent at hand and solves directly.
 // A solve with no factorise() before it (Newton's terminal tangent reuse, newton.h) solves
 // with the last tangent given, the same way.
 // Each solve is the last given tangent's answer to `tolerance` (relative residual
-// |b - K x| / |b|).
+// |b - K x| / |b|); a solve on factors of its own tangent is direct.
 #include <functional>
 #include <memory>
 #include <string>
@@ -28,9 +32,19 @@
 namespace pneuma::mechanics {
 
 struct KrylovSettings {
-  double tolerance = 1e-10;    // relative residual of each solve
+  // relative residual |b - K x| / |b| of each solve. Newton needs no more (an inexact Newton
+  // method, Dembo, Eisenstat & Steihaug 1982): the error a solve leaves shrinks the next
+  // residual by the same factor at worst, 1e-4 against the tenfold or better of each of Newton's
+  // own iterations near convergence, and the convergence test is on the true nonlinear
+  // residual, so the converged state meets the same tolerances. On the breathing cycle it
+  // halves the GMRES iterations of 1e-10 with the same Newton iterations (docs/solve.md).
+  double tolerance = 1e-4;
   int max_iterations = 40;     // GMRES iterations (no restart) before a refactorisation
-  int refactorise_above = 12;  // a solve that took more refactorises the next tangent
+  // what one factorisation costs, in GMRES iterations: on the sample's breathing model a
+  // factorisation takes 13 s and a GMRES iteration (a triangular solve pair, a product with
+  // the tangent, the orthogonalisation) 0.2 s (docs/solve.md)
+  double factorisation_cost = 60;
+  int refactorise_above = 0;  // a solve that took more refactorises the next tangent (0: off)
 };
 
 class KrylovReuseSolver : public LinearSolver {
@@ -54,6 +68,8 @@ class KrylovReuseSolver : public LinearSolver {
   bool factors_match_ = false;  // ... of the last tangent given
   bool refactorise_next_ = false;
   int last_iterations_ = 0;
+  int solves_on_factors_ = 0;      // solves since the last factorisation
+  double iterations_on_factors_ = 0;  // their cost in iterations (a direct solve counts one)
   Eigen::Index rows_ = 0, nnz_ = 0;  // the pattern the factors belong to
   std::string failure_;
 };

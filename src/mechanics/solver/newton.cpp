@@ -48,7 +48,7 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const S
       result.bad_element = rep.first_bad_element;
       return result;
     }
-    if (it == 1) r0 = rep.residual_u_norm;
+    if (it == 1) result.first_residual = r0 = rep.residual_u_norm;
     if (!reuse && !solver.factorise(K)) {
       const std::string why = solver.failure_reason();
       result.failure = fmt::format("the tangent matrix could not be factorised ({}): {}", solver.name(),

@@ -27,6 +27,9 @@ struct NewtonSettings {
   int max_iterations = 25;
   double residual_tol = 1e-6;
   double force_floor = 1e-10;       // N: a step with (almost) no load change still converges
+  // the time stepper raises force_floor to this fraction of the largest first residual of the
+  // run so far: the rounding level of the forces the model carries (time_stepper.cpp)
+  double rounding_floor = 1e-9;
   double volume_tol = 1e-8;         // relative to the mixed volume
   double increment_tol = 1e-6;
   double displacement_floor = 1e-9; // mm
@@ -55,6 +58,7 @@ struct NewtonResult {
   bool converged = false;
   std::string failure;  // why not, when not
   int bad_element = -1;
+  double first_residual = 0;  // |R_u| at the start of the step, N
   std::vector<NewtonIteration> iterations;
 };
 

@@ -22,6 +22,7 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
   // the last two converged states, for the predictor
   MechanicsState previous;
   double previous_h = 0;
+  double force_scale = 0;  // the largest first force residual of a step so far, N
   bool plain_retry = false;
   while (next_stop < stops.size()) {
     const double target = stops[next_stop];
@@ -36,10 +37,17 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
       const double k = h / previous_h;
       trial.u += k * (state.u - previous.u);
       trial.p += k * (state.p - previous.p);
+      if (trial.circuit.size() == previous.circuit.size()) trial.circuit += k * (state.circuit - previous.circuit);
     }
-    const NewtonResult nr = newton_solve(pb, trial, StepTime(t + h, h, &state), solver, newton, run.newton_times, [&](const NewtonIteration& it) {
+    // A step over which (almost) nothing changes starts at a residual near rounding, which its
+    // own relative tolerance cannot get under: the force floor is at least the rounding level of
+    // the forces this run has carried (their largest first residual), not a fixed 1e-10 N.
+    NewtonSettings step_newton = newton;
+    step_newton.force_floor = std::max(newton.force_floor, newton.rounding_floor * force_scale);
+    const NewtonResult nr = newton_solve(pb, trial, StepTime(t + h, h, &state), solver, step_newton, run.newton_times, [&](const NewtonIteration& it) {
       if (cb.iteration) cb.iteration(t + h, h, it);
     });
+    if (std::isfinite(nr.first_residual)) force_scale = std::max(force_scale, nr.first_residual);
     if (!nr.converged && extrapolated) {
       plain_retry = true;
       continue;

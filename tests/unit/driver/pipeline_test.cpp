@@ -55,7 +55,7 @@ TEST(Pipeline, SchemaErrorsHaveFileLineColumnKeyAndExpectation) {
   EXPECT_EQ(error_of("cases: {a: {}}\nsteps: {}\ncolour: red\n"),
             "pipeline.yaml:3:1: pipeline: unknown key 'colour' (expected one of: pneuma, output_root, cases, steps, targets, default)");
   EXPECT_EQ(error_of("cases: {a: {}}\nsteps:\n  s:\n    stage: shell\n"),
-            "pipeline.yaml:4:12: step 's': unknown stage 'shell' (Pneuma's stages: labels, mesh, fibres, solve, export-febio, sweep, register, measure, report, phantom, selftest)");
+            "pipeline.yaml:4:12: step 's': unknown stage 'shell' (Pneuma's stages: labels, mesh, fibres, solve, export-febio, sweep, cpr-study, register, measure, report, phantom, selftest)");
   EXPECT_EQ(error_of("cases: {a: {}}\nsteps:\n  s:\n    outputs: {result: x}\n"),
             "pipeline.yaml:4:5: step 's': missing required key 'stage'");
   EXPECT_EQ(error_of("cases: {a: {}}\nsteps:\n  s:\n    stage: selftest\n    outputs: {result: x}\n    params: {sleep_ms: soon}\n"),

@@ -142,6 +142,7 @@ TEST(KrylovReuseSolver, ASolveThatTookManyIterationsRefactorisesTheNextTangent) 
   cfg.tolerance = 1e-11;
   cfg.max_iterations = 60;
   cfg.refactorise_above = 2;  // any real Krylov solve takes more
+  cfg.factorisation_cost = 0;  // the cap alone
   KrylovReuseSolver solver(make_linear_solver(LinearSolverKind::Umfpack, false), cfg);
   const Eigen::VectorXd b = rhs(n);
   ASSERT_TRUE(solver.factorise(banded(n, 0.3, 0.5)));
@@ -156,6 +157,61 @@ TEST(KrylovReuseSolver, ASolveThatTookManyIterationsRefactorisesTheNextTangent) 
   const Eigen::VectorXd x = solver.solve(b);
   EXPECT_EQ(solver.last_iterations(), 0);
   EXPECT_LT(relative_residual(K, x, b), 1e-12);
+}
+
+TEST(KrylovReuseSolver, RenewsTheFactorsWhenASolveCostsMoreThanTheMeanSinceTheLastFactorisation) {
+  // tangents drifting a little further each time, so GMRES on old factors takes more and more
+  // iterations; with a factorisation worth 12 iterations the factors must be renewed right
+  // after the first solve whose count exceeds (12 + the counts since the factorisation) / solves
+  const int n = 300;
+  KrylovSettings cfg;
+  cfg.tolerance = 1e-11;
+  cfg.max_iterations = 200;  // no give-up: the rule alone decides
+  cfg.factorisation_cost = 12;
+  KrylovReuseSolver solver(make_linear_solver(LinearSolverKind::Umfpack, false), cfg);
+  const Eigen::VectorXd b = rhs(n);
+  int expected_factorisations = 0, solves = 0;
+  double cost = 0;
+  bool stale = true;  // the first tangent is factorised
+  int renewals = 0;
+  for (int s = 0; s < 24; ++s) {
+    const Sparse K = banded(n, 0.3 + 0.03 * s, 0.5 + 0.02 * s);
+    ASSERT_TRUE(solver.factorise(K));
+    if (stale) {
+      ++expected_factorisations;
+      solves = 0;
+      cost = 0;
+      stale = false;
+    }
+    const Eigen::VectorXd x = solver.solve(b);
+    ASSERT_EQ(solver.times().factorisations, expected_factorisations) << "tangent " << s;
+    EXPECT_LT(relative_residual(K, x, b), cfg.tolerance) << "tangent " << s;
+    const int its = solver.last_iterations();
+    ++solves;
+    cost += its == 0 ? 1 : its;
+    if (its > 0 && its > (cfg.factorisation_cost + cost) / solves) {
+      stale = true;
+      ++renewals;
+    }
+  }
+  EXPECT_EQ(solver.times().krylov_failures, 0);
+  EXPECT_GE(renewals, 2) << "the drift is large enough for the rule to renew the factors more than once";
+  EXPECT_LT(expected_factorisations, 24) << "and small enough that the factors are kept for several tangents";
+}
+
+TEST(KrylovReuseSolver, AnExpensiveFactorisationIsKeptUntilGmresGivesUp) {
+  const int n = 300;
+  KrylovSettings cfg;
+  cfg.tolerance = 1e-11;
+  cfg.max_iterations = 200;
+  cfg.factorisation_cost = 1e4;
+  KrylovReuseSolver solver(make_linear_solver(LinearSolverKind::Umfpack, false), cfg);
+  for (int s = 0; s < 10; ++s) {
+    ASSERT_TRUE(solver.factorise(banded(n, 0.3 + 0.03 * s, 0.5 + 0.02 * s)));
+    solver.solve(rhs(n));
+  }
+  EXPECT_EQ(solver.times().factorisations, 1);
+  EXPECT_GT(solver.times().krylov_iterations, 10);
 }
 
 TEST(KrylovReuseSolver, ASingularLaterTangentFailsWithTheDirectSolversReason) {
