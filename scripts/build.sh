@@ -6,6 +6,8 @@ build="${PNEUMA_BUILD_DIR:-$root/build}"
 jobs="${PNEUMA_JOBS:-2}"
 
 launcher=()
+# paths under the checkout hash relative to it, so a second clone (CI's) hits the same cache
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
