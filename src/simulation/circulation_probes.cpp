@@ -18,11 +18,8 @@ CirculationProbes::CirculationProbes(const mechanics::MechanicsProblem& pb) : pb
     names_.push_back(m.outlets[k].name);
     laws.push_back(m.outlets[k].law);
   }
-  for (std::size_t e = 0; e < m.tets.size(); ++e) {
-    const int law = m.law_of[e];
-    if (std::find(laws.begin(), laws.end(), law) != laws.end() && m.laws[static_cast<std::size_t>(law)].volumetric == mechanics::Volumetric::Biphasic)
-      heart_.push_back(static_cast<int>(e));
-  }
+  for (std::size_t e = 0; e < m.tets.size(); ++e)  // the outlets' laws are porous (MechanicsProblem checks)
+    if (std::find(laws.begin(), laws.end(), m.law_of[e]) != laws.end()) heart_.push_back(static_cast<int>(e));
   volume_out_.assign(circuits_.size(), 0.0);
   heart_volume0_ = deformed_volume(pb, heart_, pb.initial_state());
 }

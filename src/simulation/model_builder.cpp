@@ -253,23 +253,17 @@ BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields
     if (p.triangles.empty()) throw InputError(fmt::format("pressure load '{}': no face of '{}' lies on the kept tissues", l.name, l.set));
     fe.pressures.push_back(std::move(p));
   }
-  // airway openings: the set's nodes on porous (lung) elements
-  std::vector<char> porous_node(fe.points.size(), 0);
-  for (std::size_t e = 0; e < fe.tets.size(); ++e)
-    if (fe.laws[static_cast<std::size_t>(fe.law_of[e])].volumetric == mechanics::Volumetric::Biphasic)
-      for (int v : fe.tets[e]) porous_node[static_cast<std::size_t>(v)] = 1;
-  // with a porous heart too (CPR), the air leaves the lungs' pore space, not the blood's
+  // airway openings: the set's nodes on porous lung elements (with a porous heart too, CPR, the
+  // air leaves the lungs' pore space, not the blood's; without a porous `lung` group, any porous)
   int lung_law = -1;
   if (const auto it = std::find(fe.law_names.begin(), fe.law_names.end(), "lung"); it != fe.law_names.end()) {
     const int k = static_cast<int>(it - fe.law_names.begin());
-    if (fe.laws[static_cast<std::size_t>(k)].volumetric == mechanics::Volumetric::Biphasic) {
-      lung_law = k;
-      std::fill(porous_node.begin(), porous_node.end(), 0);
-      for (std::size_t e = 0; e < fe.tets.size(); ++e)
-        if (fe.law_of[e] == k)
-          for (int v : fe.tets[e]) porous_node[static_cast<std::size_t>(v)] = 1;
-    }
+    if (fe.laws[static_cast<std::size_t>(k)].volumetric == mechanics::Volumetric::Biphasic) lung_law = k;
   }
+  std::vector<char> porous_node(fe.points.size(), 0);
+  for (std::size_t e = 0; e < fe.tets.size(); ++e)
+    if (lung_law >= 0 ? fe.law_of[e] == lung_law : fe.laws[static_cast<std::size_t>(fe.law_of[e])].volumetric == mechanics::Volumetric::Biphasic)
+      for (int v : fe.tets[e]) porous_node[static_cast<std::size_t>(v)] = 1;
   for (const auto& a : sc.airways) {
     mechanics::FluidOutlet o;
     o.name = a.set;

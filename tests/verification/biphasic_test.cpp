@@ -197,24 +197,24 @@ TEST(Biphasic, KeptFactorsGiveTheDirectSolversConsolidation) {
   tight.tolerance = 1e-10;
   const Recorded direct = run(pb, time), kept = run(pb, time, {}, true), kept_tight = run(pb, time, {}, true, tight);
   ASSERT_TRUE(direct.run.completed) << direct.run.failure;
-  for (const Recorded* k : {&kept, &kept_tight}) {
-    ASSERT_TRUE(k->run.completed) << k->run.failure;
+  for (const Recorded* kr : {&kept, &kept_tight}) {
+    ASSERT_TRUE(kr->run.completed) << kr->run.failure;
     double worst = 0;
     for (const auto& [t, s] : direct.at) {
-      const MechanicsState& r = k->at.at(t);
+      const MechanicsState& r = kr->at.at(t);
       worst = std::max(worst, (s.p - r.p).cwiseAbs().maxCoeff() / P);
       worst = std::max(worst, (s.u - r.u).cwiseAbs().maxCoeff() / (P * H / (lambda + 2 * mu)));
     }
-    const bool is_tight = k == &kept_tight;
+    const bool is_tight = kr == &kept_tight;
     std::printf("kept factors, GMRES to %.0e: %d factorisations (direct: %d), %d GMRES iterations, largest difference %.2e (of P, of the final settlement)\n",
-                is_tight ? tight.tolerance : KrylovSettings{}.tolerance, k->solver_times.factorisations, direct.solver_times.factorisations,
-                k->solver_times.krylov_iterations, worst);
+                is_tight ? tight.tolerance : KrylovSettings{}.tolerance, kr->solver_times.factorisations, direct.solver_times.factorisations,
+                kr->solver_times.krylov_iterations, worst);
     // to 1e-10 the solves are the direct ones; to the default 1e-4 (an inexact Newton) the
     // converged states differ by no more than Newton's own tolerances allow
     EXPECT_LT(worst, is_tight ? 1e-6 : 1e-5);
-    EXPECT_EQ(k->run.steps.size(), direct.run.steps.size()) << "the same steps";
-    EXPECT_LT(k->solver_times.factorisations * 4, direct.solver_times.factorisations) << "the point: far fewer factorisations";
-    EXPECT_GT(k->solver_times.krylov_iterations, 0);
+    EXPECT_EQ(kr->run.steps.size(), direct.run.steps.size()) << "the same steps";
+    EXPECT_LT(kr->solver_times.factorisations * 4, direct.solver_times.factorisations) << "the point: far fewer factorisations";
+    EXPECT_GT(kr->solver_times.krylov_iterations, 0);
   }
   EXPECT_LT(kept.solver_times.krylov_iterations, kept_tight.solver_times.krylov_iterations);
 }

@@ -424,8 +424,9 @@ int MechanicsProblem::pressure_index(int node, int law) const {
 
 double MechanicsProblem::outlet_node_conductance(int k, double t) const {
   const FluidOutlet& o = model_.outlets[static_cast<std::size_t>(k)];
-  if (!o.is_open(t) || o.resistance == 0 || o.nodes.empty()) return 0;
-  return 1 / (o.resistance * static_cast<double>(o.nodes.size()));
+  const double r = o.windkessel ? o.windkessel->r1 : o.resistance;  // what lies between the nodes and beyond
+  if (!o.is_open(t) || r == 0 || o.nodes.empty()) return 0;
+  return 1 / (r * static_cast<double>(o.nodes.size()));
 }
 
 std::array<int, 16> MechanicsProblem::element_unknowns(int e) const {
@@ -585,7 +586,7 @@ void MechanicsProblem::assemble_circuits(const MechanicsState& s, const StepTime
     const double pc = s.circuit(ci);
     const double pc_before = when.previous ? when.previous->circuit(ci) : pc;
     const double dt = when.previous ? when.dt : 0.0;
-    const double g = o.is_open(when.t) ? dt / (w.r1 * static_cast<double>(o.nodes.size())) : 0.0;
+    const double g = outlet_node_conductance(static_cast<int>(k), when.t) * dt;
     double balance = -w.compliance * (pc - pc_before) - dt * pc / w.r2;
     for (std::size_t i = 0; i < outlet_rows_[k].size(); ++i) {
       const int row = outlet_rows_[k][i];
@@ -639,16 +640,12 @@ Eigen::Vector3d MechanicsProblem::support_reaction(const MechanicsState& s, doub
 double MechanicsProblem::outlet_outflow(const MechanicsState& s, const StepTime& when, int k) const {
   const FluidOutlet& o = model_.outlets.at(static_cast<std::size_t>(k));
   if (!o.is_open(when.t)) return 0;
-  if (o.windkessel) {
-    if (!when.previous) return 0;
-    const double pc = s.circuit(circuit_of_outlet_[static_cast<std::size_t>(k)]);
+  if (o.resistance > 0 || o.windkessel) {
+    if (o.windkessel && !when.previous) return 0;
+    // the pressure past the resistance: the Windkessel's compliance, or the atmosphere
+    const double beyond = o.windkessel ? s.circuit(circuit_of_outlet_[static_cast<std::size_t>(k)]) : 0.0;
     double sum = 0;
-    for (int pi : outlet_p_[static_cast<std::size_t>(k)]) sum += s.p(pi) - pc;
-    return when.dt * sum / (o.windkessel->r1 * static_cast<double>(o.nodes.size()));
-  }
-  if (o.resistance > 0) {
-    double sum = 0;
-    for (int pi : outlet_p_[static_cast<std::size_t>(k)]) sum += s.p(pi);
+    for (int pi : outlet_p_[static_cast<std::size_t>(k)]) sum += s.p(pi) - beyond;
     return when.dt * outlet_node_conductance(k, when.t) * sum;
   }
   // ideal: the outflow closes each node's volume balance, i.e. it is the elements' pressure rows

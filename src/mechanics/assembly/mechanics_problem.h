@@ -108,7 +108,8 @@ class MechanicsProblem {
   double activation(int element, double t) const;
   const ElementLaw& law_of(int element) const;
   ElementResponse evaluate(int element, const MechanicsState& s, const StepTime& when, bool tangent) const;
-  double outlet_node_conductance(int outlet, double t) const;  // mm^3 / (s MPa) per node; 0 when closed or ideal
+  // mm^3 / (s MPa) per node through the resistance (a Windkessel's R1); 0 when closed or ideal
+  double outlet_node_conductance(int outlet, double t) const;
   struct SlaveNode {
     int node;
     double area;                  // its share of the slave surface, mm^2
