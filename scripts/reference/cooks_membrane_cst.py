@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 # An independent check of tests/verification/cooks_membrane_test.cpp (linear limit): Cook's
 # membrane in plane stress and plane strain (E = 1, nu = 1/3, total shear force 1 on the far
-# edge) with constant-strain triangles and a banded solver, in plain Python.
+# edge) with constant-strain triangles and a banded solver, in plain Python. Prints the vertical
+# displacement at the middle of the loaded edge (48, 52), where the published 23.96 is read,
+# and at the top corner (48, 60).
 # usage: scripts/reference/cooks_membrane_cst.py 8 16 32 [64 128]   (128 takes about 3 min)
 import sys, math
 def solve(n, plane='stress'):
@@ -70,6 +72,8 @@ def solve(n, plane='stress'):
         for k in range(1,bw+1):
             if r+k<ndof: s-=K[r][k]*U[r+k]
         U[r]=s/K[r][0]
-    return U[2*node(n,n)+1]
+    return U[2*node(n,n//2)+1], U[2*node(n,n)+1]   # mid-edge, corner (n even)
 for n in map(int, sys.argv[1:]):
-    print(n, 'stress', solve(n,'stress'), 'strain', solve(n,'strain'), flush=True)
+    for plane in ('stress', 'strain'):
+        mid, corner = solve(n, plane)
+        print(n, 'plane', plane, 'mid-edge', mid, 'corner', corner, flush=True)

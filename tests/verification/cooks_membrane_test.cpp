@@ -98,14 +98,16 @@ TEST(LinearElasticBending, SlenderCantileverTendsToTimoshenko) {
 }
 
 // Cook's membrane in linear elasticity (E = 1, nu = 1/3, a total shear force of 1, plane stress
-// as a thin slab with free faces): the tip displacement converges monotonically from below.
-// The converged value, about 25.1, is 4.7 % above the 23.96 usually quoted for this problem
-// (Cook et al. 1989); an independent plane-stress CST code on the same geometry and load gives
-// 24.79 (64 x 64) and 25.03 (128 x 128), so the gap is in the reference as quoted, not in the
-// element (docs/solve.md). The assertion is the convergence.
-TEST(CooksMembrane, LinearLimitConvergesMonotonically) {
-  const double load_scale = 1e-3, thickness = 1;
-  std::map<int, double> tip;
+// as a thin slab with free faces). The published 23.96 (Cook et al. 1989; Belytschko et al.
+// 2014; FinEtools' converged 23.97) is the vertical displacement at the MIDDLE of the loaded edge,
+// (48, 52), not at the top corner (48, 60): the corner, where the edge's shear traction meets the
+// free top edge, converges to about 25.1 and slowly (the independent CST code,
+// scripts/reference/cooks_membrane_cst.py, gives 24.79 there at 64 x 64 and 23.77 at mid-edge).
+// Asserted: monotone convergence at both points, the Richardson extrapolation of the mid-edge
+// value within 1 % of 23.96, and the corner's 64 x 64 value within 1 % of the CST code's.
+TEST(CooksMembrane, LinearLimitConvergesToThePublishedMidEdgeDisplacement) {
+  const double load_scale = 1e-3, thickness = 1, published = 23.96;
+  std::map<int, double> corner, mid_edge;
   for (int n : {8, 16, 32, 64}) {
     const auto mesh = test::cooks_membrane_mesh(n, thickness);
     FeModel m = test::single_law_model(mesh.points, mesh.tets, test::linear_elastic_law(1, 1.0 / 3));
@@ -114,12 +116,67 @@ TEST(CooksMembrane, LinearLimitConvergesMonotonically) {
     MechanicsProblem pb(std::move(m));
     MechanicsState s = pb.initial_state();
     ASSERT_TRUE(test::solve_in_steps(pb, s, 1, 1e-10).completed);
-    tip[n] = 0.5 * (s.u(3 * mesh.node(n, n, 0) + 1) + s.u(3 * mesh.node(n, n, 1) + 1)) / load_scale;
-    std::cout << "Cook's membrane, linear, plane stress, " << n << " x " << n << ": tip " << tip[n] << "\n";
+    const auto uy = [&](int j) { return 0.5 * (s.u(3 * mesh.node(n, j, 0) + 1) + s.u(3 * mesh.node(n, j, 1) + 1)) / load_scale; };
+    corner[n] = uy(n);
+    mid_edge[n] = uy(n / 2);
+    std::cout << "Cook's membrane, linear, plane stress, " << n << " x " << n << ": mid-edge " << mid_edge[n] << ", corner " << corner[n] << "\n";
   }
-  for (int n : {8, 16}) {
-    EXPECT_GT(tip[2 * n], tip[n]);
-    EXPECT_GT((tip[2 * n] - tip[n]) / (tip[4 * n] - tip[2 * n]), 2.0) << "the increments shrink from " << n;
+  for (auto* tip : {&corner, &mid_edge})
+    for (int n : {8, 16}) {
+      EXPECT_GT((*tip)[2 * n], (*tip)[n]);
+      EXPECT_GT(((*tip)[2 * n] - (*tip)[n]) / ((*tip)[4 * n] - (*tip)[2 * n]), 2.0) << "the increments shrink from " << n;
+    }
+  const double ratio = (mid_edge[32] - mid_edge[16]) / (mid_edge[64] - mid_edge[32]);
+  const double extrapolated = mid_edge[64] + (mid_edge[64] - mid_edge[32]) / (ratio - 1);
+  std::cout << "Cook's membrane, linear, plane stress: mid-edge extrapolated " << extrapolated << " (published " << published << ")\n";
+  EXPECT_NEAR(extrapolated, published, 0.01 * published);
+  EXPECT_NEAR(corner[64], 24.79, 0.01 * 24.79) << "the independent CST value at the corner, 64 x 64 (different element, same limit)";
+}
+
+// Cook's membrane nearly incompressible, in plane strain, the linear limit of Krysl's benchmark
+// (FinEtools; Krysl, "Mean-strain eight-node hexahedron with optimized energy-sampling
+// stabilization", 2016): Lame lambda = 7500, G = 0.375 (nu = 0.49997), a total shear force of 1
+// per unit thickness; the mid-edge (48, 52) displacement converges to 16.4326 (NICE-T6 with
+// Richardson extrapolation). The mixed P1-P1 element, with the bulk modulus
+// kappa = lambda + 2 G / 3, converges to it from three meshes; the displacement-only tetrahedron
+// with the same moduli locks (29 % of the answer at 16 x 16).
+TEST(CooksMembrane, NearlyIncompressibleConvergesToThePublishedValueWithoutLocking) {
+  const double lambda = 0.75e4, G = 0.375, published = 16.432584376299037, load_scale = 1e-4;
+  const auto tip_displacement = [&](int n, Volumetric volumetric) {
+    const double thickness = 44.0 / n;  // plane strain: one layer, the faces held in z
+    const auto mesh = test::cooks_membrane_mesh(n, thickness);
+    ElementLaw law;
+    law.neo_hookean = {G, lambda};
+    law.volumetric = volumetric;
+    if (volumetric == Volumetric::Mixed) law.bulk_modulus = lambda + 2 * G / 3;
+    FeModel m = test::single_law_model(mesh.points, mesh.tets, law);
+    std::vector<int> all(mesh.points.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    m.supports.push_back({"plane_strain", all, {false, false, true}});
+    m.supports.push_back({"clamped", mesh.nodes_on(0, 0), {true, true, true}});
+    m.tractions.push_back({"shear", mesh.faces_on(0, 1), Eigen::Vector3d(0, load_scale / 16, 0), Curve::constant(1)});
+    MechanicsProblem pb(std::move(m));
+    MechanicsState s = pb.initial_state();
+    // the displacement-only system is ill-conditioned (kappa / G = 2e4): its residual stagnates
+    // at 1.6e-6 of the first, so it stops at 1e-5 of it (still 1e-5 of the applied force)
+    const SolveRun run = test::solve_in_steps(pb, s, 1, volumetric == Volumetric::Mixed ? 1e-10 : 1e-5);
+    EXPECT_TRUE(run.completed) << run.failure;
+    return s.u(3 * mesh.node(n, n / 2, 0) + 1) / load_scale;
+  };
+  std::map<int, double> mixed;
+  for (int n : {8, 16, 32}) {
+    mixed[n] = tip_displacement(n, Volumetric::Mixed);
+    std::cout << "Cook's membrane, nu = 0.49997, plane strain, " << n << " x " << n << ": mixed " << mixed[n] << " (published " << published << ")\n";
   }
-  EXPECT_NEAR(tip[64], 24.79, 0.01 * 24.79) << "the independent CST value at 64 x 64 (different element, same limit)";
+  const double locked16 = tip_displacement(16, Volumetric::Compressible), locked32 = tip_displacement(32, Volumetric::Compressible);
+  std::cout << "  displacement-only: 16 x 16 " << locked16 << ", 32 x 32 " << locked32 << "\n";
+  EXPECT_LT(std::abs(mixed[16] - published), std::abs(mixed[8] - published));
+  EXPECT_LT(std::abs(mixed[32] - published), std::abs(mixed[16] - published));
+  EXPECT_NEAR(mixed[32], published, 0.01 * published) << "32 x 32 within 1 %";
+  const double ratio = (mixed[16] - mixed[8]) / (mixed[32] - mixed[16]);
+  const double extrapolated = mixed[32] + (mixed[32] - mixed[16]) / (ratio - 1);
+  std::cout << "  mixed, extrapolated: " << extrapolated << " (convergence ratio " << ratio << ")\n";
+  EXPECT_NEAR(extrapolated, published, 0.003 * published) << "the Richardson extrapolation within 0.3 %";
+  EXPECT_LT(locked16, 0.4 * published) << "the displacement-only element locks";
+  EXPECT_LT(locked32, 0.5 * published) << "and refinement barely frees it";
 }
