@@ -190,10 +190,10 @@ TEST_F(FibresPhantom, ExternalAndInternalCrossAtALargeAngle) {
 
 // Radial: along the direction from the tendon's centroid, within the sheet. The sheet's normal
 // comes from the mesh alone (the diaphragm | lung-or-pleura triangles near each element).
-// Not met yet: 0.87 on the phantom (issue 6 stays open; docs/fibres.md). Disabled, not loosened.
-// Tried: each part with its own insertion (costal on the chest wall, crural on the spine): 0.87;
-// the tendon fixed at a core around its centroid only (15 / 40 mm): 0.77 / 0.85.
-TEST_F(FibresPhantom, DISABLED_DiaphragmFibresRunFromTheCentralTendon) {
+// 0.867 until the insertion counted the endothoracic lining (the lateral rim meets the chest wall
+// through it: without it the fibres ran along the rim there) and the fibres were projected into
+// the sheet (docs/fibres.md).
+TEST_F(FibresPhantom, DiaphragmFibresRunFromTheCentralTendonInTheSheet) {
   const auto& m = *model_;
   Eigen::Vector3d tendon = Eigen::Vector3d::Zero();
   int nt = 0;
@@ -204,7 +204,7 @@ TEST_F(FibresPhantom, DISABLED_DiaphragmFibresRunFromTheCentralTendon) {
   using T = schema::Tissue;
   const auto upper = faces_between([](T x) { return x == T::DiaphragmCostal || x == T::DiaphragmCrural; }, [](T x) { return x == T::Pleura; });
   ASSERT_GT(upper.size(), 500u);
-  double sum = 0;
+  double sum = 0, across = 0;
   int n = 0;
   for (std::size_t t = 0; t < m.muscle.size(); t += 3) {
     if (m.muscle[t] != Muscle::DiaphragmCostal) continue;
@@ -217,11 +217,14 @@ TEST_F(FibresPhantom, DISABLED_DiaphragmFibresRunFromTheCentralTendon) {
     Eigen::Vector3d d = c - tendon;
     d -= d.dot(normal) * normal;
     sum += std::abs(m.fibre[t].dot(d.normalized()));
+    across += std::abs(m.fibre[t].dot(normal));
     ++n;
   }
   ASSERT_GT(n, 500);
-  std::cout << "costal diaphragm: mean |cos(fibre, from the tendon centroid in the sheet)| over " << n << " elements: " << sum / n << "\n";
+  std::cout << "costal diaphragm: mean |cos(fibre, from the tendon centroid in the sheet)| over " << n << " elements: " << sum / n
+            << "; mean |f . n| " << across / n << "\n";
   EXPECT_GT(sum / n, 0.9);
+  EXPECT_LT(across / n, 0.2) << "the fibres lie in the sheet (the intercostals' goal)";
 }
 
 TEST_F(FibresPhantom, FragmentsAreContiguousAndOrderedDorsalToVentral) {
@@ -309,15 +312,13 @@ TEST_F(FibresPhantom, EveryLandmarkIsFoundAndRibNeckAxesMatchThePhantom) {
       const double angle = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * kDeg;
       std::cout << r["rib"].get<std::string>() << ": neck axis " << angle << " deg from the phantom's\n";
       EXPECT_TRUE(r["head_at_vertebra"].get<bool>()) << r["rib"];
-      // ribs 2-10: their tubercles meet a transverse process (the costotransverse joint); ribs
-      // 11-12 have none, and rib 1 is measured at 8 deg (see docs/fibres.md)
-      const int k = r["index"];
-      if (k < 2 || k > 10) continue;
+      // ribs 1-10 from their two joints, ribs 11-12 (no costotransverse joint) from the head joint
+      // and a 16 mm neck
       worst = std::max(worst, angle);
       EXPECT_LT(angle, 5.0) << r["rib"];
     }
   }
-  std::cout << "rib neck axes 2-10: largest angle to the phantom's " << worst << " deg\n";
+  std::cout << "rib neck axes 1-12: largest angle to the phantom's " << worst << " deg\n";
   // point a, dome apexes, lines against the phantom
   const auto gt = nlohmann::json::parse(test::read_text(fs::path(PNEUMA_SOURCE_DIR) / "sample_data" / "phantom" / "4dct" / "ground_truth.json"))["anatomy"];
   const Eigen::Vector3d a(lm["point_a"]["position"][0], lm["point_a"]["position"][1], lm["point_a"]["position"][2]);

@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "anatomy/fibres/element_field_smoothing.h"
 #include "anatomy/label_schema.h"
+#include "meshing/mesh_topology.h"
 #include "mechanics/elements/laplace_p1.h"
 
 namespace pneuma::fibres {
@@ -12,7 +14,9 @@ namespace pneuma::fibres {
 namespace {
 
 // What each part of the diaphragm inserts on: the costal part on the ribs, their cartilages, the
-// xiphoid and the chest wall's muscles between the ribs; the crural (lumbar) part on the
+// xiphoid and the chest wall's muscles between the ribs, or the endothoracic lining over them
+// (the labels' soft tissue inside the ribs: laterally the sheet's rim meets the chest wall only
+// through it, and without it the fibres there ran along the rim); the crural (lumbar) part on the
 // vertebrae. Not soft tissue: the diaphragm also meets the mediastinum next to the tendon, which
 // is no attachment. Solving each part with its own insertion keeps the costal fibres off the
 // spine, which they would otherwise run to wherever the costal part borders the crura.
@@ -20,11 +24,53 @@ bool costal_attachment(int label) {
   const auto d = schema::describe(static_cast<std::uint8_t>(label));
   using T = schema::Tissue;
   return d && (d->tissue == T::Rib || d->tissue == T::CostalCartilage || d->tissue == T::Sternum ||
-               d->tissue == T::ExternalIntercostal || d->tissue == T::InternalIntercostal);
+               d->tissue == T::ExternalIntercostal || d->tissue == T::InternalIntercostal || d->tissue == T::Endothoracic);
 }
 bool crural_attachment(int label) {
   const auto d = schema::describe(static_cast<std::uint8_t>(label));
   return d && d->tissue == schema::Tissue::Vertebra;
+}
+
+// The sheet's two faces: the thoracic one (on the pleura, lungs, heart or mediastinum) and the
+// abdominal one. Faces on the tendon, the attachments or soft tissue decide nothing.
+bool above_sheet(int label) {
+  const auto d = schema::describe(static_cast<std::uint8_t>(label));
+  using T = schema::Tissue;
+  return d && (d->tissue == T::Pleura || d->tissue == T::Lung || d->tissue == T::Heart || d->tissue == T::Mediastinum);
+}
+bool below_sheet(int label) {
+  const auto d = schema::describe(static_cast<std::uint8_t>(label));
+  return d && d->tissue == schema::Tissue::Abdomen;
+}
+
+// The sheet's normal in each element: the gradient of a harmonic field through its thickness,
+// 0 on the thoracic face and 1 on the abdominal face, smoothed; zero where the sheet has not both.
+std::vector<Eigen::Vector3d> sheet_normals(const MeshContext& ctx, const std::vector<int>& elems, const std::vector<std::array<int, 4>>& tets) {
+  const auto& m = ctx.mesh;
+  std::map<int, int> face_side;  // node -> bit 1 thoracic, bit 2 abdominal
+  for (std::size_t i = 0; i < elems.size(); ++i)
+    for (int f = 0; f < 4; ++f) {
+      const int nb = ctx.neighbours[static_cast<std::size_t>(elems[i])][static_cast<std::size_t>(f)];
+      if (nb < 0) continue;
+      const int l = m.tet_label[static_cast<std::size_t>(nb)];
+      const int bit = above_sheet(l) ? 1 : (below_sheet(l) ? 2 : 0);
+      if (bit == 0) continue;
+      for (int v : meshing::outward_face(tets[i], f)) face_side[v] |= bit;
+    }
+  std::map<int, double> fixed;
+  bool has_top = false, has_bottom = false;
+  for (const auto& [v, bits] : face_side)
+    if (bits == 1) fixed[v] = 0, has_top = true;
+    else if (bits == 2) fixed[v] = 1, has_bottom = true;
+  std::vector<Eigen::Vector3d> normal(elems.size(), Eigen::Vector3d::Zero());
+  if (!has_top || !has_bottom) return normal;
+  const auto u = mechanics::solve_harmonic(m.points, tets, fixed);
+  for (std::size_t i = 0; i < elems.size(); ++i) {
+    const Eigen::Vector3d g = mechanics::harmonic_gradient(u, m.points, tets[i]);
+    if (g.norm() > 1e-12) normal[i] = g.normalized();
+  }
+  smooth_element_vectors(tets, normal, 2);
+  return normal;
 }
 
 }  // namespace
@@ -77,6 +123,17 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
       const Eigen::Vector3d g = mechanics::harmonic_gradient(u, m.points, part_tets[j]);
       if (g.norm() > 1e-9) model.fibre[static_cast<std::size_t>(elems[in_part[j]])] = g.normalized(), done[in_part[j]] = 1;
     }
+  }
+  // The fibre lies in the sheet: near the insertion, where the rim's fixed nodes sit on one face
+  // of a sheet two elements thick, the field's gradient tilts across the sheet; it loses that
+  // part (as the intercostals' fibres do).
+  const auto normal = sheet_normals(ctx, elems, tets);
+  for (std::size_t i = 0; i < elems.size(); ++i) {
+    if (!done[i] || !(normal[i].norm() > 0.5)) continue;
+    Eigen::Vector3d& f = model.fibre[static_cast<std::size_t>(elems[i])];
+    const Eigen::Vector3d n = normal[i].normalized();
+    const Eigen::Vector3d in_sheet = f - f.dot(n) * n;
+    if (in_sheet.norm() > 1e-3) f = in_sheet.normalized();
   }
   // an element whose nodes are all fixed to one value (all on the tendon, or all on the rim)
   // has no gradient: it takes the mean fibre of the elements it shares a node with

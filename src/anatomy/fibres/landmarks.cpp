@@ -73,7 +73,8 @@ RibVoxels rib_voxels(const LabelVolume& l) {
 
 }  // namespace
 
-RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector<Eigen::Vector3d>& contacts, const BodyAxis& body) {
+RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector<Eigen::Vector3d>& contacts, const BodyAxis& body,
+                      bool costotransverse_joint) {
   RibAxis r;
   if (pts.empty()) return r;
   // the head: the rib's most medial point (the rib runs laterally from its head)
@@ -82,7 +83,8 @@ RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector
   for (const auto& q : pts)
     if (side * q.x() < side * h0.x()) h0 = q;
   // The neck axis is a chord (the rib's centreline bends between head and tubercle), between the
-  // centres of two sections of the rib: 4 mm in from its head end and 25 mm further along. A
+  // centres of two sections of the rib: 4 mm in from its head end and `chord` further along, the
+  // neck's length (25 mm; 16 mm on ribs 11-12, whose short necks end in no tubercle). A
   // section is the centroid of the rib's nodes in a 4 mm slab across the current axis estimate,
   // near its expected centre; starting from the direction to the nodes 20-25 mm from the head,
   // the estimate is refined twice.
@@ -106,17 +108,23 @@ RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector
     return r;
   }
   Eigen::Vector3d u = (far / nf - h0).normalized();
+  const double chord = costotransverse_joint ? 25 : 16;
   Eigen::Vector3d h = h0, t = h0;
   for (int round = 0; round < 3; ++round) {
     h = section(h0 + 4 * u, u);
-    t = section(h + 25 * u, u);
+    t = section(h + chord * u, u);
     u = (t - h).normalized();
   }
   // Where the rib meets its vertebra twice (head on the body, tubercle on the transverse
   // process), the joints locate the neck: the two contact patches give its ends, and sections of
   // the rib through them (not the patches themselves, which lie on the rib's surface) its axis.
-  std::vector<Eigen::Vector3d> near_head, near_tubercle;
-  for (const auto& c : contacts) ((c - h0).norm() < 12 ? near_head : near_tubercle).push_back(c);
+  std::vector<Eigen::Vector3d> near_head, beyond_head, near_tubercle;
+  for (const auto& c : contacts) ((c - h0).norm() < 12 ? near_head : beyond_head).push_back(c);
+  if (!costotransverse_joint) beyond_head.clear();  // what touches ribs 11-12 there is no joint
+  double farthest = 0;
+  for (const auto& c : beyond_head) farthest = std::max(farthest, (c - h0).norm());
+  for (const auto& c : beyond_head)
+    if ((c - h0).norm() >= farthest - 6) near_tubercle.push_back(c);
   auto mean_of = [](const std::vector<Eigen::Vector3d>& v) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& q : v) c += q;
@@ -128,6 +136,15 @@ RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector
     for (int round = 0; round < 3; ++round) {
       h = section(ph + 3 * u, u);
       t = section(pt, u);
+      u = (t - h).normalized();
+    }
+    r.from_joint = true;
+  } else if (!near_head.empty() && !costotransverse_joint) {
+    // ribs 11-12: the head joint alone; the neck runs `chord` from it
+    const Eigen::Vector3d ph = mean_of(near_head);
+    for (int round = 0; round < 3; ++round) {
+      h = section(ph + 3 * u, u);
+      t = section(h + chord * u, u);
       u = (t - h).normalized();
     }
     r.from_joint = true;
@@ -191,7 +208,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
           pts.push_back(P[static_cast<std::size_t>(v)]);
           if (ctx.touches(v, [](int l) { return schema::is_vertebra(static_cast<std::uint8_t>(l)); })) contacts.push_back(P[static_cast<std::size_t>(v)]);
         }
-      const RibAxis a = rib_neck_axis(pts, contacts, ctx.axis);
+      const RibAxis a = rib_neck_axis(pts, contacts, ctx.axis, k <= 10);
       json r = {{"rib", name}, {"side", side > 0 ? "left" : "right"}, {"index", k}, {"label", label}, {"nodes", nodes},
                 {"lateral_extreme", node(m, lateral)}, {"costovertebral_joint", vec(a.head)}, {"costotransverse_joint", vec(a.tubercle)},
                 {"neck_axis", vec(a.axis)}, {"head_at_vertebra", a.from_joint},

@@ -32,15 +32,18 @@ namespace pneuma::fibres {
 // `tissue` (optional): the labels the mesh was made from, for the rib neck axes.
 nlohmann::json find_landmarks(const MeshContext& ctx, const FibreParams& params, const LabelVolume* tissue = nullptr);
 
-// The neck axis of one rib: the chord from the centre of its head end (about its most medial
-// point; head_at_vertebra: a vertebra touches it within 10 mm) to the centre of its section about
-// 22 mm along, unit, pointing away from the head.
+// The neck axis of one rib: the chord between the centres of two sections of the rib, one at
+// its head, one at its tubercle (ribs 1-10) or 16 mm along its neck (ribs 11-12, which have no
+// costotransverse joint), unit, pointing away from the head.
 struct RibAxis {
   Eigen::Vector3d head, tubercle, axis;
-  bool from_joint = false;  // found from the two joints with the vertebra
+  bool from_joint = false;  // placed by the rib's joint(s) with its vertebra, not by its shape alone
 };
-// `contacts`: the rib's points touching a vertebra. When they form two patches (head and
-// tubercle), sections of the rib through the patches give the axis (from_joint).
-RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& rib_points, const std::vector<Eigen::Vector3d>& contacts, const BodyAxis& body);
+// `contacts`: the rib's points touching a vertebra. Those within 12 mm of the head are the
+// costovertebral joint; with `costotransverse_joint`, the lateral end of the others (within 6 mm
+// of the farthest) is the costotransverse joint: the transverse process's tip meets the
+// tubercle, and what touches the neck medially of it (as on the phantom's rib 1) is not the joint.
+RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& rib_points, const std::vector<Eigen::Vector3d>& contacts, const BodyAxis& body,
+                      bool costotransverse_joint);
 
 }  // namespace pneuma::fibres
