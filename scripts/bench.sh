@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
 # usage: scripts/bench.sh [NAME...]
-#   names: driver_noop labels mesh solve solve_scaling cooks register breathing cpr (default: all but breathing
-#   and cpr, which take longer than the rest together)
+#   names: driver_noop labels mesh solve solve_scaling cooks register breathing breathing_thesis_scale cpr
+#   (default: all but the last three, which take longer than the rest together)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNEUMA_BUILD_DIR:-$root/build}"
@@ -135,14 +135,16 @@ for r in rows:
 print(f"time ~ unknowns^{out['exponent_wall']:.2f}; factorisation per iteration ~ unknowns^{out['exponent_factorisation_per_iteration']:.2f}")
 PY
       ;;
-    breathing)
+    breathing|breathing_thesis_scale)
       # thesis chapter 4: the 5 s quiet-breathing cycle with porous lungs on the main job's
       # breathing model (pipeline.yaml's mesh_breathing: size_scale 1.3, intercostal sheets 2.2 x
-      # 1.3 mm; PNEUMA_BREATHING_SCALE=1 meshes at the thesis's scale instead); goal <= 10 min
-      s="${PNEUMA_BREATHING_SCALE:-1.3}"
+      # 1.3 mm); goal <= 10 min. breathing_thesis_scale (the slow run): the same cycle meshed at
+      # the thesis's scale (size_scale 1, the stage's default sizes), no goal
+      s="${PNEUMA_BREATHING_SCALE:-1.3}" goal=600
+      [ "$n" = breathing_thesis_scale ] && s=1 goal=0
       breathing_model "$s"
       rm -rf "$dir/solve"
-      "$bin/bench_run_timed" --name "breathing_scale_$s" --repeats 1 --goal 600 --json "$results/breathing_scale_$s.json" -- \
+      "$bin/bench_run_timed" --name "breathing_scale_$s" --repeats 1 --goal "$goal" --json "$results/breathing_scale_$s.json" -- \
         "$bin/pneuma-solve" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
         --scenario "$root/config/scenarios/ch4_quiet_breathing.yaml" --results "$dir/solve/results" \
         --probes "$dir/solve/probes.csv" --log "$dir/solve/solver_log.json" -q
