@@ -285,6 +285,45 @@ steps:
       log: breathing/quiet/solver_log.json
       pictures: breathing/quiet/pictures
 
+  # Thesis chapter 3 (§3.2) on the breathing model: the thorax only (no lungs, no soft tissue),
+  # abdominal pressure 0 -> 2 kPa and pleural pressure 0 -> -0.25 kPa; the inspiratory
+  # intercostals alone, the diaphragm alone, both (target `thorax`, docs/breathing.md)
+  solve_thorax_intercostals:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/ch3_thorax_intercostals.yaml
+    outputs:
+      results: thorax/intercostals/results
+      probes: thorax/intercostals/probes.csv
+      log: thorax/intercostals/solver_log.json
+      pictures: thorax/intercostals/pictures
+
+  solve_thorax_diaphragm:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/ch3_thorax_diaphragm.yaml
+    outputs:
+      results: thorax/diaphragm/results
+      probes: thorax/diaphragm/probes.csv
+      log: thorax/diaphragm/solver_log.json
+      pictures: thorax/diaphragm/pictures
+
+  solve_thorax_both:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/ch3_thorax_both.yaml
+    outputs:
+      results: thorax/both/results
+      probes: thorax/both/probes.csv
+      log: thorax/both/solver_log.json
+      pictures: thorax/both/pictures
+
   solve_quiet_breathing_resistance:
     stage: solve
     inputs:
@@ -667,6 +706,7 @@ steps:
 
 targets:
   intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
+  thorax: [solve_thorax_intercostals, solve_thorax_diaphragm, solve_thorax_both]
   breathing: [solve_quiet_breathing, measure_quiet_breathing, report_breathing, solve_quiet_breathing_resistance]
   cpr: [solve_cpr_open, solve_cpr_occluded, solve_cpr_open_occluded, solve_cpr_occluded_open, solve_cpr_occluded_open_occluded_open, cpr_study, report_cpr]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
