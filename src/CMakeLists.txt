@@ -89,7 +89,7 @@ function(pneuma_embed_text file header constant)
 endfunction()
 pneuma_embed_text(config/activation_thesis.yaml activation_thesis_yaml.h kActivationThesisYaml)
 add_library(pneuma_fibres STATIC
-  anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp anatomy/fibres/element_field_smoothing.cpp
+  anatomy/fibres/muscle_identity.cpp anatomy/fibres/body_axis.cpp anatomy/fibres/mesh_context.cpp anatomy/fibres/element_field_smoothing.cpp anatomy/fibres/sheet_thickness_field.cpp
   anatomy/fibres/intercostal_fibres.cpp anatomy/fibres/diaphragm_fibres.cpp anatomy/fibres/fragments.cpp
   anatomy/fibres/activation_rules.cpp anatomy/fibres/landmarks.cpp anatomy/fibres/build_model.cpp)
 target_link_libraries(pneuma_fibres PUBLIC pneuma_anatomy pneuma_io pneuma_mechanics pneuma_meshing)

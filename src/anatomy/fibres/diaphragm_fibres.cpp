@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "anatomy/fibres/element_field_smoothing.h"
+#include "anatomy/fibres/sheet_thickness_field.h"
 #include "anatomy/label_schema.h"
-#include "meshing/mesh_topology.h"
 #include "mechanics/elements/laplace_p1.h"
 
 namespace pneuma::fibres {
@@ -43,32 +43,19 @@ bool below_sheet(int label) {
   return d && d->tissue == schema::Tissue::Abdomen;
 }
 
-// The sheet's normal in each element: the gradient of a harmonic field through its thickness,
-// 0 on the thoracic face and 1 on the abdominal face, smoothed; zero where the sheet has not both.
+// The sheet's normal in each element (sheet_thickness_field.h: 0 on the thoracic face, 1 on the
+// abdominal face), smoothed; zero where the sheet has not both.
 std::vector<Eigen::Vector3d> sheet_normals(const MeshContext& ctx, const std::vector<int>& elems, const std::vector<std::array<int, 4>>& tets) {
-  const auto& m = ctx.mesh;
-  std::map<int, int> face_side;  // node -> bit 1 thoracic, bit 2 abdominal
-  for (std::size_t i = 0; i < elems.size(); ++i)
-    for (int f = 0; f < 4; ++f) {
-      const int nb = ctx.neighbours[static_cast<std::size_t>(elems[i])][static_cast<std::size_t>(f)];
-      if (nb < 0) continue;
-      const int l = m.tet_label[static_cast<std::size_t>(nb)];
-      const int bit = above_sheet(l) ? 1 : (below_sheet(l) ? 2 : 0);
-      if (bit == 0) continue;
-      for (int v : meshing::outward_face(tets[i], f)) face_side[v] |= bit;
-    }
-  std::map<int, double> fixed;
-  bool has_top = false, has_bottom = false;
-  for (const auto& [v, bits] : face_side)
-    if (bits == 1) fixed[v] = 0, has_top = true;
-    else if (bits == 2) fixed[v] = 1, has_bottom = true;
+  const auto thickness = sheet_thickness_gradients(ctx, tets, [&](std::size_t i, int f) {
+    const int nb = ctx.neighbours[static_cast<std::size_t>(elems[i])][static_cast<std::size_t>(f)];
+    if (nb < 0) return SheetFace::None;
+    const int l = ctx.mesh.tet_label[static_cast<std::size_t>(nb)];
+    return above_sheet(l) ? SheetFace::Low : (below_sheet(l) ? SheetFace::High : SheetFace::None);
+  });
   std::vector<Eigen::Vector3d> normal(elems.size(), Eigen::Vector3d::Zero());
-  if (!has_top || !has_bottom) return normal;
-  const auto u = mechanics::solve_harmonic(m.points, tets, fixed);
-  for (std::size_t i = 0; i < elems.size(); ++i) {
-    const Eigen::Vector3d g = mechanics::harmonic_gradient(u, m.points, tets[i]);
-    if (g.norm() > 1e-12) normal[i] = g.normalized();
-  }
+  if (!thickness) return normal;
+  for (std::size_t i = 0; i < elems.size(); ++i)
+    if ((*thickness)[i].norm() > 1e-12) normal[i] = (*thickness)[i].normalized();
   smooth_element_vectors(tets, normal, 2);
   return normal;
 }

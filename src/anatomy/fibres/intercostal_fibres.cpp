@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "anatomy/fibres/element_field_smoothing.h"
+#include "anatomy/fibres/sheet_thickness_field.h"
 #include "anatomy/label_schema.h"
 #include "mechanics/elements/laplace_p1.h"
 #include "meshing/mesh_topology.h"
@@ -44,7 +45,7 @@ void intercostal_fibres(const MeshContext& ctx, const FibreParams& p, FibreModel
       std::optional<mechanics::HarmonicField> u;
       if (has_up && has_down) u = mechanics::solve_harmonic(m.points, tets, fixed);
       else model.notes.push_back(where + ": the sheet does not touch both ribs; across-interspace direction taken as cranial");
-      // Through the sheet's thickness a second harmonic field, 1 on its outer face and 0 on its
+      // Through the sheet's thickness a second harmonic field (sheet_thickness_field.h), 1 on its outer face and 0 on its
       // inner face: its gradient is the chest wall's normal in every element, also where the
       // layers wrap the ribs and face averages tilt. A face of the sheet on anything but its own
       // layers and bones is outer when it faces away from the body axis, inner when it faces
@@ -52,37 +53,28 @@ void intercostal_fibres(const MeshContext& ctx, const FibreParams& p, FibreModel
       // what lies outside and inside the sheet differs between patients and the phantom.
       const std::set<int> layers = {schema::external_intercostal(side, k), schema::internal_intercostal(side, k),
                                     schema::parasternal_intercostal(side, k)};
-      std::map<int, int> face_side;  // node -> bit 1 outer, bit 2 inner
-      for (std::size_t i = 0; i < elems.size(); ++i)
-        for (int f = 0; f < 4; ++f) {
-          const int nb = ctx.neighbours[static_cast<std::size_t>(elems[i])][static_cast<std::size_t>(f)];
-          if (nb >= 0) {
-            const int l = m.tet_label[static_cast<std::size_t>(nb)];
-            if (layers.count(l) || l == upper_rib || l == upper_cart || l == lower_rib || l == lower_cart) continue;
-          }
-          const auto tri = meshing::outward_face(tets[i], f);
-          const Eigen::Vector3d p0 = m.points[static_cast<std::size_t>(tri[0])], p1 = m.points[static_cast<std::size_t>(tri[1])],
-                                p2 = m.points[static_cast<std::size_t>(tri[2])];
-          const Eigen::Vector3d nrm = (p1 - p0).cross(p2 - p0).normalized();
-          const double c = nrm.dot(ctx.axis.outward((p0 + p1 + p2) / 3));
-          if (std::abs(c) < 0.5) continue;
-          for (int v : tri) face_side[v] |= c > 0 ? 1 : 2;
+      const auto thickness = sheet_thickness_gradients(ctx, tets, [&](std::size_t i, int f) {
+        const int nb = ctx.neighbours[static_cast<std::size_t>(elems[i])][static_cast<std::size_t>(f)];
+        if (nb >= 0) {
+          const int l = m.tet_label[static_cast<std::size_t>(nb)];
+          if (layers.count(l) || l == upper_rib || l == upper_cart || l == lower_rib || l == lower_cart) return SheetFace::None;
         }
-      std::map<int, double> faces_fixed;
-      bool has_outer = false, has_inner = false;
-      for (const auto& [v, bits] : face_side)
-        if (bits == 1) faces_fixed[v] = 1, has_outer = true;
-        else if (bits == 2) faces_fixed[v] = 0, has_inner = true;
-      std::optional<mechanics::HarmonicField> thickness;
-      if (has_outer && has_inner) thickness = mechanics::solve_harmonic(m.points, tets, faces_fixed);
-      else model.notes.push_back(where + ": the sheet lacks an outer or an inner face; its normal taken as away from the body axis");
+        const auto tri = meshing::outward_face(tets[i], f);
+        const Eigen::Vector3d p0 = m.points[static_cast<std::size_t>(tri[0])], p1 = m.points[static_cast<std::size_t>(tri[1])],
+                              p2 = m.points[static_cast<std::size_t>(tri[2])];
+        const Eigen::Vector3d nrm = (p1 - p0).cross(p2 - p0).normalized();
+        const double c = nrm.dot(ctx.axis.outward((p0 + p1 + p2) / 3));
+        if (std::abs(c) < 0.5) return SheetFace::None;
+        return c > 0 ? SheetFace::High : SheetFace::Low;
+      });
+      if (!thickness) model.notes.push_back(where + ": the sheet lacks an outer or an inner face; its normal taken as away from the body axis");
       std::vector<Eigen::Vector3d> across(elems.size()), normal(elems.size());
       for (std::size_t i = 0; i < elems.size(); ++i) {
         const Eigen::Vector3d& c = ctx.centroid[static_cast<std::size_t>(elems[i])];
         across[i] = u ? mechanics::harmonic_gradient(*u, m.points, tets[i]) : Eigen::Vector3d(0, 0, 1);
         if (!(across[i].norm() > 1e-12)) across[i] = Eigen::Vector3d(0, 0, 1);
         across[i].normalize();
-        normal[i] = thickness ? mechanics::harmonic_gradient(*thickness, m.points, tets[i]) : Eigen::Vector3d::Zero();
+        normal[i] = thickness ? (*thickness)[i] : Eigen::Vector3d::Zero();
         if (!(normal[i].norm() > 1e-9)) normal[i] = ctx.axis.outward(c);
         normal[i].normalize();
       }

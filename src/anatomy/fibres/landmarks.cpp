@@ -110,11 +110,16 @@ RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector
   Eigen::Vector3d u = (far / nf - h0).normalized();
   const double chord = costotransverse_joint ? 25 : 16;
   Eigen::Vector3d h = h0, t = h0;
-  for (int round = 0; round < 3; ++round) {
-    h = section(h0 + 4 * u, u);
-    t = section(h + chord * u, u);
-    u = (t - h).normalized();
-  }
+  // three rounds of: the head's section `head_in` from `head_end`, the tubercle's at `tubercle_end`
+  // (or `chord` along the axis when it is not known), the axis between them
+  auto refine = [&](const Eigen::Vector3d& head_end, double head_in, const Eigen::Vector3d* tubercle_end) {
+    for (int round = 0; round < 3; ++round) {
+      h = section(head_end + head_in * u, u);
+      t = section(tubercle_end ? *tubercle_end : Eigen::Vector3d(h + chord * u), u);
+      u = (t - h).normalized();
+    }
+  };
+  refine(h0, 4, nullptr);
   // Where the rib meets its vertebra twice (head on the body, tubercle on the transverse
   // process), the joints locate the neck: the two contact patches give its ends, and sections of
   // the rib through them (not the patches themselves, which lie on the rib's surface) its axis.
@@ -130,22 +135,14 @@ RibAxis rib_neck_axis(const std::vector<Eigen::Vector3d>& pts, const std::vector
     for (const auto& q : v) c += q;
     return Eigen::Vector3d(c / static_cast<double>(v.size()));
   };
-  if (!near_head.empty() && near_tubercle.size() >= 3) {
-    const Eigen::Vector3d ph = mean_of(near_head), pt = mean_of(near_tubercle);
-    u = (pt - ph).normalized();
-    for (int round = 0; round < 3; ++round) {
-      h = section(ph + 3 * u, u);
-      t = section(pt, u);
-      u = (t - h).normalized();
-    }
-    r.from_joint = true;
-  } else if (!near_head.empty() && !costotransverse_joint) {
-    // ribs 11-12: the head joint alone; the neck runs `chord` from it
+  if (!near_head.empty() && (near_tubercle.size() >= 3 || !costotransverse_joint)) {
     const Eigen::Vector3d ph = mean_of(near_head);
-    for (int round = 0; round < 3; ++round) {
-      h = section(ph + 3 * u, u);
-      t = section(h + chord * u, u);
-      u = (t - h).normalized();
+    if (costotransverse_joint) {
+      const Eigen::Vector3d pt = mean_of(near_tubercle);
+      u = (pt - ph).normalized();
+      refine(ph, 3, &pt);
+    } else {
+      refine(ph, 3, nullptr);  // ribs 11-12: the head joint alone; the neck runs `chord` from it
     }
     r.from_joint = true;
   }
