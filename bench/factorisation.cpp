@@ -73,13 +73,17 @@ int main(int argc, char** argv) {
     MechanicsState s = pb.initial_state();
     Eigen::VectorXd R(pb.unknowns());
     Sparse K;
-    pb.assemble(s, sc.time.end_time, R, &K);  // at rest, fully activated: the pattern and scale of every iteration
+    // at rest, fully activated, one time step after the rest state (a porous model's pressure rows
+    // need the step: its Darcy flow): the pattern and scale of every iteration
+    const MechanicsState rest = s;
+    const StepTime when(sc.time.end_time, std::min(sc.time.initial_step, sc.time.max_step), &rest);
+    pb.assemble(s, when, R, &K);
     std::cerr << fmt::format("{} unknowns ({} pressure), {} nonzeros\n", pb.unknowns(), pb.pressure_nodes(), K.nonZeros());
     nlohmann::json out = {{"unknowns", pb.unknowns()}, {"pressure_unknowns", pb.pressure_nodes()}, {"nonzeros", K.nonZeros()}, {"repeats", repeats}};
 
     // the assembly of that tangent (with its residual) and of the residual alone, as Newton does
-    out["assembly_tangent_s"] = median(timed(repeats, [&] { return pb.assemble(s, sc.time.end_time, R, &K).valid; }));
-    out["assembly_residual_only_s"] = median(timed(repeats, [&] { return pb.assemble(s, sc.time.end_time, R, nullptr).valid; }));
+    out["assembly_tangent_s"] = median(timed(repeats, [&] { return pb.assemble(s, when, R, &K).valid; }));
+    out["assembly_residual_only_s"] = median(timed(repeats, [&] { return pb.assemble(s, when, R, nullptr).valid; }));
     std::cerr << fmt::format("assembly: tangent and residual {:.3f} s, residual alone {:.3f} s\n", out["assembly_tangent_s"].get<double>(),
                              out["assembly_residual_only_s"].get<double>());
 
@@ -98,6 +102,39 @@ int main(int argc, char** argv) {
     stage->factorise(K);  // symbolic analysis once, as in a solve
     const auto t_stage = timed(repeats, [&] { return stage->factorise(K); });
     out["stage_" + stage->name() + "_s"] = median(t_stage);
+    // one solve on those factors: what a GMRES iteration of KrylovReuseSolver costs, beside the
+    // product with the tangent
+    out["stage_solve_s"] = median(timed(repeats, [&] { return stage->solve(-R).allFinite(); }));
+
+    // 1b. the same strategy with the other orderings UMFPACK offers: fill (LU entries), factorisation, one solve
+    const std::vector<std::pair<std::string, double>> orderings{
+        {"metis", UMFPACK_ORDERING_METIS}, {"amd", UMFPACK_ORDERING_AMD}, {"cholmod", UMFPACK_ORDERING_CHOLMOD}, {"best", UMFPACK_ORDERING_BEST}};
+    if (!(pb.symmetric() && !pb.has_pressure()))
+      for (const auto& [name, ordering] : orderings) {
+        Eigen::UmfPackLU<Sparse> lu;
+        set_stage_umfpack_control(lu.umfpackControl().data());
+        lu.umfpackControl()[UMFPACK_ORDERING] = ordering;
+        lu.analyzePattern(K);
+        out["umfpack_symmetric_" + name + "_s"] = median(timed(repeats, [&] { lu.factorize(K); return lu.info() == Eigen::Success; }));
+        const Eigen::VectorXd rhs = -R;
+        out["umfpack_symmetric_" + name + "_solve_s"] = median(timed(repeats, [&] { return Eigen::VectorXd(lu.solve(rhs)).allFinite(); }));
+        // the factors' entries: UMFPACK reports them in its info array after the numeric factorisation
+        double info[UMFPACK_INFO];
+        void* symbolic = nullptr;
+        void* numeric = nullptr;
+        double control[UMFPACK_CONTROL];
+        umfpack_di_defaults(control);
+        set_stage_umfpack_control(control);
+        control[UMFPACK_ORDERING] = ordering;
+        umfpack_di_symbolic(static_cast<int>(K.rows()), static_cast<int>(K.cols()), K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(), &symbolic, control, info);
+        umfpack_di_numeric(K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(), symbolic, &numeric, control, info);
+        out["umfpack_symmetric_" + name + "_lu_entries"] = info[UMFPACK_LNZ] + info[UMFPACK_UNZ];
+        std::cerr << fmt::format("umfpack symmetric, {} ordering: {:.3g} LU entries, factorisation {:.2f} s, solve {:.3f} s\n", name,
+                                 info[UMFPACK_LNZ] + info[UMFPACK_UNZ], out["umfpack_symmetric_" + name + "_s"].get<double>(),
+                                 out["umfpack_symmetric_" + name + "_solve_s"].get<double>());
+        umfpack_di_free_numeric(&numeric);
+        umfpack_di_free_symbolic(&symbolic);
+      }
 
     // 2. UMFPACK with its default ordering and strategy (the stage uses METIS, symmetric)
     Eigen::UmfPackLU<Sparse> umf;
@@ -117,7 +154,7 @@ int main(int argc, char** argv) {
     // activation; with it the block is indefinite, the isochoric active stress being held by
     // the pressure)
     Sparse K0;
-    pb.assemble(s, 0, R, &K0);
+    pb.assemble(s, StepTime(0, when.dt, &rest), R, &K0);
     std::vector<int> u_index(static_cast<std::size_t>(pb.unknowns()), -1);
     int n_u = 0;
     for (int i = 0; i < pb.unknowns(); ++i)

@@ -88,7 +88,7 @@ pneuma_test(test_verification
 target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mechanics
   SOURCES unit/mechanics/materials_test.cpp unit/mechanics/tissue_element_test.cpp unit/mechanics/contact_gap_test.cpp
-    unit/mechanics/krylov_reuse_solver_test.cpp
+    unit/mechanics/krylov_reuse_solver_test.cpp unit/mechanics/newton_forcing_test.cpp
   LIBS pneuma_mechanics)
 target_include_directories(test_mechanics PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mesh_stage
@@ -128,6 +128,12 @@ pneuma_test(test_measure_stage WHOLE
   LABELS pipeline
   DEPENDS pneuma-measure pneuma-register pneuma-phantom pneuma-labels pneuma-mesh pneuma-fibres)
 target_include_directories(test_measure_stage PRIVATE ${PROJECT_SOURCE_DIR}/src)
+pneuma_test(test_registration_sample WHOLE
+  SOURCES pipeline/registration_sample_test.cpp
+  LIBS pneuma_core
+  LABELS slow
+  DEPENDS pneuma-measure pneuma-register pneuma-phantom pneuma-labels pneuma-mesh pneuma-fibres)
+target_include_directories(test_registration_sample PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_report_stage
   SOURCES pipeline/report_stage_test.cpp
   LIBS pneuma_core

@@ -45,9 +45,10 @@ class IterationObserver : public itk::Command {
 
 std::vector<float> demons_register_raw(const RawGrid& grid, const std::vector<float>& fixed, const std::vector<float>& moving,
                                        const RawDemonsSettings& s, RawDemonsReport* report,
-                                       const std::function<void(unsigned, unsigned, double)>& progress) {
+                                       const std::function<void(unsigned, unsigned, double)>& progress, const std::vector<float>& initial) {
   const std::size_t n = voxel_count(grid);
   if (fixed.size() != n || moving.size() != n) throw std::invalid_argument("demons: the images do not fill the grid");
+  if (!initial.empty() && initial.size() != 3 * n) throw std::invalid_argument("demons: the initial field does not fill the grid");
   if (s.iterations.size() != s.levels) throw std::invalid_argument("demons: one iteration count per level is needed");
   auto f = windowed_float_image(grid, fixed, s.intensity_low, s.intensity_high);
   auto m = windowed_float_image(grid, moving, s.intensity_low, s.intensity_high);
@@ -68,6 +69,17 @@ std::vector<float> demons_register_raw(const RawGrid& grid, const std::vector<fl
   multi->SetNumberOfIterations(its);
   multi->SetFixedImage(f);
   multi->SetMovingImage(m);
+  Field::Pointer start;
+  if (!initial.empty()) {
+    start = Field::New();
+    start->CopyInformation(f);
+    start->SetRegions(f->GetLargestPossibleRegion());
+    start->Allocate();
+    auto* v = start->GetBufferPointer();
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned a = 0; a < 3; ++a) v[i][a] = initial[3 * i + a];
+    multi->SetArbitraryInitialDisplacementField(start);
+  }
   auto observer = IterationObserver::New();
   observer->callback = progress;
   observer->multi = multi;

@@ -28,9 +28,10 @@ struct RawDemonsReport {
 
 // Registers `moving` to `fixed` (same grid): returns the displacement field D on the fixed
 // grid, 3 floats a voxel (x fastest), with moving(X + D(X)) ~ fixed(X). `progress` receives
-// (level, iteration, metric) after each iteration.
+// (level, iteration, metric) after each iteration. `initial` (3 floats a voxel, or empty) is
+// the field to start from, resampled to the coarsest level.
 std::vector<float> demons_register_raw(const RawGrid& grid, const std::vector<float>& fixed, const std::vector<float>& moving,
                                        const RawDemonsSettings& settings, RawDemonsReport* report,
-                                       const std::function<void(unsigned, unsigned, double)>& progress);
+                                       const std::function<void(unsigned, unsigned, double)>& progress, const std::vector<float>& initial = {});
 
 }  // namespace pneuma::imaging::detail

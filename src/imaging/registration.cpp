@@ -32,8 +32,16 @@ DisplacementField to_field(const Grid& g, const std::vector<float>& d) {
 }  // namespace
 
 DisplacementField register_demons(const Volume<float>& fixed, const Volume<float>& moving, const DemonsSettings& settings,
-                                  DemonsReport* report, const std::function<void(unsigned, unsigned, double)>& progress) {
+                                  DemonsReport* report, const std::function<void(unsigned, unsigned, double)>& progress,
+                                  const DisplacementField* initial) {
   const detail::RawGrid raw = raw_grid(fixed, moving);
+  std::vector<float> start;
+  if (initial) {
+    if (!(initial->grid == fixed.grid)) throw InputError("registration: the initial field is not on the phases' grid");
+    start.resize(3 * initial->data.size());
+    for (std::size_t i = 0; i < initial->data.size(); ++i)
+      for (int a = 0; a < 3; ++a) start[3 * i + static_cast<std::size_t>(a)] = initial->data[i][a];
+  }
   // Image noise exerts forces of its own in flat tissue; smoothing both images first damps them.
   const auto smoothed = [&](const Volume<float>& v) {
     if (settings.image_sigma_mm <= 0) return v;
@@ -41,7 +49,7 @@ DisplacementField register_demons(const Volume<float>& fixed, const Volume<float
     gaussian_blur(out, settings.image_sigma_mm);
     return out;
   };
-  return to_field(fixed.grid, detail::demons_register_raw(raw, smoothed(fixed).data, smoothed(moving).data, settings, report, progress));
+  return to_field(fixed.grid, detail::demons_register_raw(raw, smoothed(fixed).data, smoothed(moving).data, settings, report, progress, start));
 }
 
 DisplacementField register_bspline(const Volume<float>& fixed, const Volume<float>& moving, const BsplineSettings& settings,

@@ -18,9 +18,11 @@ using DemonsReport = detail::RawDemonsReport;
 // fixed = the reference phase, u carries reference points to where they are in the moving
 // phase (the convention of the phantom's ground truth). Throws InputError when the two
 // images are not on the same grid.
+// `initial`, when given, is the field to start from (on the fixed grid): a neighbouring phase's.
 DisplacementField register_demons(const Volume<float>& fixed, const Volume<float>& moving, const DemonsSettings& settings,
                                   DemonsReport* report = nullptr,
-                                  const std::function<void(unsigned level, unsigned iteration, double metric)>& progress = {});
+                                  const std::function<void(unsigned level, unsigned iteration, double metric)>& progress = {},
+                                  const DisplacementField* initial = nullptr);
 
 using BsplineSettings = detail::RawBsplineSettings;
 using BsplineReport = detail::RawBsplineReport;

@@ -1,8 +1,12 @@
 #pragma once
-// Where a craniocaudal line meets the upper surface of the diaphragm in the reference state
-// (DESIGN.md: D along L1-L3 in plane Z). Pneuma measures D as the craniocaudal displacement of
-// that surface point (Lagrangian), so the same point serves a simulation, a registered 4D-CT
-// and a phantom's ground-truth field.
+// Where a craniocaudal line meets the upper surface of the diaphragm (DESIGN.md: D along L1-L3
+// in plane Z). D is how far that crossing moves along the line (Eulerian): the thesis read it
+// off the diaphragm's outline in the 4D-CT images at fixed lines (§3.3, Fig. 3-27), and an
+// image registration sees a surface's motion across it, not along it (the aperture problem),
+// so a material point's displacement would credit the registration with motion it cannot see.
+// The same rule serves a simulation, a registered 4D-CT and a ground-truth field: each moves
+// the diaphragm's tetrahedra around the line (motion_metrics.h, MeasureReference::LinePatch),
+// and the moved surface is crossed with the same line.
 #include <array>
 #include <optional>
 #include <vector>

@@ -24,6 +24,40 @@ std::optional<Eigen::Vector3d> position(const nlohmann::json& j, const char* key
 
 }  // namespace
 
+namespace {
+
+// The diaphragm's tetrahedra with a node within kLinePatchRadius (in x, y) of the line through
+// (x, y), nodes renumbered: wide enough for the surface to slide past the line, as the
+// dorsal dome does by several millimetres in a breath.
+constexpr double kLinePatchRadius = 25;  // mm
+
+MeasureReference::LinePatch line_patch(const meshing::TetMesh& model, const std::vector<char>& keep, double x, double y) {
+  MeasureReference::LinePatch patch{.x = x, .y = y, .points = {}, .tets = {}};
+  std::vector<int> renumbered(model.points.size(), -1);
+  for (std::size_t t = 0; t < model.tets.size(); ++t) {
+    if (!keep[t]) continue;
+    const auto& q = model.tets[t];
+    const bool near = std::any_of(q.begin(), q.end(), [&](int v) {
+      const auto& p = model.points[static_cast<std::size_t>(v)];
+      return std::hypot(p.x() - x, p.y() - y) <= kLinePatchRadius;
+    });
+    if (!near) continue;
+    std::array<int, 4> local{};
+    for (int k = 0; k < 4; ++k) {
+      int& r = renumbered[static_cast<std::size_t>(q[static_cast<std::size_t>(k)])];
+      if (r < 0) {
+        r = static_cast<int>(patch.points.size());
+        patch.points.push_back(model.points[static_cast<std::size_t>(q[static_cast<std::size_t>(k)])]);
+      }
+      local[static_cast<std::size_t>(k)] = r;
+    }
+    patch.tets.push_back(local);
+  }
+  return patch;
+}
+
+}  // namespace
+
 MeasureReference reference_from_model(const meshing::TetMesh& model, const nlohmann::json& lm) {
   MeasureReference ref;
   const std::size_t n = model.points.size();
@@ -57,8 +91,10 @@ MeasureReference reference_from_model(const meshing::TetMesh& model, const nlohm
       ref.notes.push_back("model.vtu has no diaphragm: no D along L1-L3");
       break;
     }
-    ref.line_top[static_cast<std::size_t>(l)] = top_on_vertical_line(model.points, model.tets, keep, line["x"].get<double>(), line["y"].get<double>());
+    const double x = line["x"].get<double>(), y = line["y"].get<double>();
+    ref.line_top[static_cast<std::size_t>(l)] = top_on_vertical_line(model.points, model.tets, keep, x, y);
     if (!ref.line_top[static_cast<std::size_t>(l)]) ref.notes.push_back(fmt::format("line {} misses the diaphragm", names[l]));
+    else ref.line_patch[static_cast<std::size_t>(l)] = line_patch(model, keep, x, y);
   }
   ref.dome_apex = position(d, "right_dome_apex");
   if (!ref.dome_apex) ref.notes.push_back("landmarks.json has no right dome apex: no MTDDCD");

@@ -1,5 +1,7 @@
 #include "measure/motion_metrics.h"
 
+#include "measure/diaphragm_line.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,6 +30,8 @@ std::vector<Eigen::Vector3d> MeasureReference::all_points() const {
   if (dome_apex) all.push_back(*dome_apex);
   if (sternum) all.push_back(*sternum);
   all.insert(all.end(), sternal_load.begin(), sternal_load.end());
+  for (const auto& patch : line_patch)
+    if (patch) all.insert(all.end(), patch->points.begin(), patch->points.end());
   return all;
 }
 
@@ -69,6 +73,20 @@ FrameMetrics measure_frame(const MeasureReference& ref, const std::vector<std::o
   for (std::size_t k = 0; k < ref.sternal_load.size(); ++k, ++at)
     if (u[at]) load += u[at]->y(), ++reached;
   if (reached) f.sternal_load_dorsal_mm = load / reached;
+  // D where the moved diaphragm crosses each line, when the motion reaches all of it around the line
+  for (std::size_t l = 0; l < 3; ++l) {
+    if (!ref.line_patch[l]) continue;
+    const auto& patch = *ref.line_patch[l];
+    std::vector<Eigen::Vector3d> moved;
+    moved.reserve(patch.points.size());
+    for (const auto& p : patch.points) {
+      if (u[at]) moved.push_back(p + *u[at]);
+      ++at;
+    }
+    if (!ref.line_top[l] || moved.size() != patch.points.size()) continue;
+    const std::vector<char> all_tets(patch.tets.size(), 1);
+    if (const auto top = top_on_vertical_line(moved, patch.tets, all_tets, patch.x, patch.y)) f.D_mm[l] = ref.line_top[l]->z() - top->z();
+  }
   return f;
 }
 

@@ -26,10 +26,20 @@ struct MeasureReference {
   std::optional<Eigen::Vector3d> dome_apex;                // apex of the right dome (MTDDCD)
   std::optional<Eigen::Vector3d> sternum;                  // mid-sternum, point a
   std::vector<Eigen::Vector3d> sternal_load;               // the nodes of the CPR loading surface (landmarks.json sternal_loading)
+  // The diaphragm's tetrahedra around line l (nodes renumbered): D_l is where the moved
+  // surface crosses the line (diaphragm_line.h says why). Without one, D_l is the
+  // displacement of the surface point line_top[l] itself.
+  struct LinePatch {
+    double x = 0, y = 0;  // the line
+    std::vector<Eigen::Vector3d> points;
+    std::vector<std::array<int, 4>> tets;
+  };
+  std::array<std::optional<LinePatch>, 3> line_patch;
   std::vector<std::string> notes;                          // what could not be found, and why
 
   // Every point above in one list (ribs in order, then L1-L3, apex, sternum, the loading
-  // surface; missing ones skipped): the list a motion is asked to displace.
+  // surface, the line patches' nodes; missing ones skipped): the list a motion is asked to
+  // displace.
   std::vector<Eigen::Vector3d> all_points() const;
 };
 
@@ -42,7 +52,7 @@ struct FrameMetrics {
     std::optional<RibRotation> rotation;
   };
   std::vector<Rib> ribs;
-  std::array<std::optional<double>, 3> D_mm;  // craniocaudal displacement along L1-L3, positive caudal
+  std::array<std::optional<double>, 3> D_mm;  // craniocaudal displacement of the surface along L1-L3, positive caudal
   std::optional<double> mtddcd_mm;            // positive caudal
   std::optional<Eigen::Vector3d> sternum_displacement_mm;
   std::optional<double> sternum_ventral_mm;

@@ -421,7 +421,7 @@ Scenario read_scenario(const YamlDocument& doc) {
   }
   if (const YAML::Node t = root["time"]) {
     doc.require_map(t, "time");
-    doc.allow_keys(t, {"end", "step", "min_step", "max_step", "max_cutbacks", "growth"}, "time");
+    doc.allow_keys(t, {"end", "step", "min_step", "max_step", "max_cutbacks", "growth", "extrapolate"}, "time");
     if (t["end"]) s.time.end_time = positive(doc, t["end"], "time.end (s)");
     if (t["step"]) s.time.initial_step = positive(doc, t["step"], "time.step (s)");
     if (t["min_step"]) s.time.min_step = positive(doc, t["min_step"], "time.min_step (s)");
@@ -429,13 +429,14 @@ Scenario read_scenario(const YamlDocument& doc) {
     else s.time.max_step = s.time.end_time;
     if (t["max_cutbacks"]) s.time.max_cutbacks = static_cast<int>(doc.as_integer(t["max_cutbacks"], "time.max_cutbacks"));
     if (t["growth"]) s.time.growth = positive(doc, t["growth"], "time.growth");
+    if (t["extrapolate"]) s.time.extrapolate = doc.as_bool(t["extrapolate"], "time.extrapolate");
   } else {
     s.time.max_step = s.time.end_time;
   }
   if (const YAML::Node v = root["solver"]) {
     doc.require_map(v, "solver");
     doc.allow_keys(v, {"linear", "max_iterations", "residual_tol", "increment_tol", "energy_tol", "line_search", "reuse_tangent_below", "reuse_factors",
-                       "krylov_tolerance", "krylov_max_iterations", "refactorise_above", "factorisation_cost"}, "solver");
+                       "krylov_tolerance", "krylov_max_iterations", "refactorise_above", "factorisation_cost", "forcing_max"}, "solver");
     if (v["linear"]) s.linear = [&] {
       try {
         return mechanics::parse_linear_solver(doc.as_string(v["linear"], "solver.linear"), doc.where(v["linear"]) + ": solver.linear");
@@ -466,6 +467,11 @@ Scenario read_scenario(const YamlDocument& doc) {
     if (v["refactorise_above"]) {
       s.krylov.refactorise_above = static_cast<int>(doc.as_integer(v["refactorise_above"], "solver.refactorise_above"));
       if (s.krylov.refactorise_above < 0) doc.fail(v["refactorise_above"], "solver.refactorise_above must be >= 0 (GMRES iterations; 0: no cap)");
+    }
+    if (v["forcing_max"]) {
+      s.newton.forcing_max = doc.as_number(v["forcing_max"], "solver.forcing_max");
+      if (!(s.newton.forcing_max >= 0 && s.newton.forcing_max <= 0.5))
+        doc.fail(v["forcing_max"], "solver.forcing_max must be in [0, 0.5] (the loosest relative residual of a linear solve in Newton; 0: every solve to krylov_tolerance)");
     }
     if (v["factorisation_cost"]) {
       s.krylov.factorisation_cost = doc.as_number(v["factorisation_cost"], "solver.factorisation_cost");

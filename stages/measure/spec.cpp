@@ -7,7 +7,7 @@ const StageSpec& measure_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "measure",
-      .version = "2",  // 2: a CPR solve's heart curves (frames' heart values, metrics "cpr"), peak = peak compression, the loading surface's displacement
+      .version = "3",  // 3: D along L1-L3 where the moved diaphragm crosses the line (Eulerian); 2: a CPR solve's heart curves (frames' heart values, metrics "cpr"), peak = peak compression, the loading surface's displacement
       .summary = "motion metrics (rib angles, diaphragm D and D/D1 along L1-L3, MTDDCD, lung volume, landmark statistics) from a simulation, displacement fields or landmark pairs",
       .inputs =
           {

@@ -1,7 +1,9 @@
 // pneuma-register: see stages/register/spec.cpp and docs/measure.md.
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -48,6 +50,11 @@ void run(StageContext& ctx) {
   s.intensity_low = p["window"][0].get<double>();
   s.intensity_high = p["window"][1].get<double>();
   const bool bspline = p["method"].get<std::string>() == "bspline";
+  // warm start: one level, the finest, from the neighbouring phase's field
+  const bool warm_start = !bspline && p["warm_start"].get<bool>();
+  imaging::DemonsSettings warm = s;
+  warm.levels = 1;
+  warm.iterations = {static_cast<unsigned>(p["warm_iterations"].get<int>())};
   imaging::BsplineSettings b;
   b.levels = s.levels;
   b.iterations = s.iterations;
@@ -67,6 +74,7 @@ void run(StageContext& ctx) {
   const fs::path out = ctx.output("fields");
   unsigned per_phase = 0;
   for (unsigned it : s.iterations) per_phase += it;
+  if (warm_start) per_phase = std::max(per_phase, warm.iterations[0]);
   Progress progress(fmt::format("register {} phases to phase {}", phases.size() - 1, phase_name(ref_phase)),
                     static_cast<std::int64_t>(per_phase * (phases.size() - 1)));
   std::int64_t done = 0, phases_done = 0;
@@ -76,7 +84,15 @@ void run(StageContext& ctx) {
   report["settings"] = p;
   report["reference"] = phases.at(ref_phase).filename().string();
   report["phases"] = nlohmann::json::array();
-  for (const auto& [phase, file] : phases) {
+  // Registered outward from the reference, each phase (with warm_start) from its neighbour's
+  // field towards the reference: the breath moves little from one phase to the next.
+  std::vector<int> order{ref_phase};
+  for (auto it = phases.upper_bound(ref_phase); it != phases.end(); ++it) order.push_back(it->first);
+  for (auto it = std::make_reverse_iterator(phases.lower_bound(ref_phase)); it != phases.rend(); ++it) order.push_back(it->first);
+  std::map<int, std::pair<int, DisplacementField>> neighbours;  // side of the reference -> its last phase and field
+  std::map<int, nlohmann::json> by_phase;
+  for (const int phase : order) {
+    const fs::path& file = phases.at(phase);
     nlohmann::json ph{{"phase", phase}, {"image", file.filename().string()}};
     DisplacementField field(fixed.grid, Vec3f::Zero());
     if (phase != ref_phase) {
@@ -97,7 +113,15 @@ void run(StageContext& ctx) {
         rep.iterations_run = brep.iterations_run;
         ph["parameters"] = brep.parameters;
       } else {
-        field = imaging::register_demons(fixed, moving, s, &rep, shown);
+        const int side = phase > ref_phase ? 1 : -1;
+        const auto from = warm_start ? neighbours.find(side) : neighbours.end();
+        if (from != neighbours.end()) {
+          field = imaging::register_demons(fixed, moving, warm, &rep, shown, &from->second.second);
+          ph["started_from_phase"] = from->second.first;
+        } else {
+          field = imaging::register_demons(fixed, moving, s, &rep, shown);
+        }
+        if (warm_start) neighbours.insert_or_assign(side, std::make_pair(phase, field));
       }
       // Demons stops a level early once the field settles: the bar moves on to the next phase.
       done = std::max<std::int64_t>(done, static_cast<std::int64_t>(per_phase) * ++phases_done);
@@ -125,8 +149,9 @@ void run(StageContext& ctx) {
       log::info("phase {}: error {:.2f} mm in the lungs (motion {:.2f} mm), {:.2f} mm in the chest wall (motion {:.2f} mm)", phase_name(phase),
                 lungs.mean_mm, lungs.mean_true_mm, wall.mean_mm, wall.mean_true_mm);
     }
-    report["phases"].push_back(ph);
+    by_phase[phase] = ph;
   }
+  for (auto& [phase, ph] : by_phase) report["phases"].push_back(std::move(ph));
   progress.finish();
   if (ctx.has_output("report")) write_file_atomic(ctx.output("report"), report.dump(1) + "\n");
 }

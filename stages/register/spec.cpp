@@ -7,7 +7,7 @@ const StageSpec& register_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "register",
-      .version = "2",  // 2: method (demons or bspline) in the settings
+      .version = "3",  // 2: method (demons or bspline) in the settings; 3: warm start
       .summary = "deformable registration of each 4D-CT phase to the reference phase (ITK multi-resolution diffeomorphic demons, or a B-spline free-form deformation): displacement fields for pneuma-measure",
       .inputs =
           {
@@ -24,6 +24,8 @@ const StageSpec& register_stage_spec() {
           {
               {.name = "reference_phase", .type = T::Integer, .default_json = "0", .help = "the phase the others are registered to (end-expiration)", .min = 0, .max = 999},
               {.name = "method", .type = T::String, .default_json = "\"demons\"", .help = "demons (the default, docs/measure.md says why) or bspline (a cubic B-spline transform fitted by L-BFGS-B to the mean squared difference)", .choices = {"demons", "bspline"}},
+              {.name = "warm_start", .type = T::Bool, .default_json = "true", .help = "demons: register each phase from the field of its neighbour towards the reference phase, at the finest level only (warm_iterations); the first phase on each side with the full pyramid"},
+              {.name = "warm_iterations", .type = T::Integer, .default_json = "60", .help = "demons iterations of a warm-started phase (finest level)", .min = 1, .max = 10000},
               {.name = "levels", .type = T::Integer, .default_json = "3", .help = "multi-resolution levels (each halves the grid)", .min = 1, .max = 6},
               {.name = "iterations", .type = T::NumberList, .default_json = "[100, 80, 50]", .help = "iterations per level, coarsest first (one per level): demons updates or L-BFGS-B iterations", .min = 1, .max = 10000},
               {.name = "field_sigma_mm", .type = T::Number, .default_json = "3", .help = "Gaussian regularisation of the displacement field (mm)", .min = 0, .max = 100},

@@ -220,19 +220,22 @@ TEST_F(MeasurePhantom, RegistrationFollowsTheLungsAndTheRibs) {
   const auto truth = read_json(d / "truth.json"), registered = read_json(d / "registered.json");
   const double worst = worst_rib_angle(registered, truth);
   std::cout << "rib angles of the registered 4D-CT against the ground truth's: largest difference " << worst << " deg\n";
-  EXPECT_LT(worst, 0.6);  // the issue asks 0.5 deg: not met yet (docs/measure.md), guarded here at today's value
+  // the issue asks 0.5 deg: met by the pipeline's 10 warm-started phases (0.46 deg,
+  // test_registration_sample, labelled slow); this two-phase 4D-CT has no neighbour to start
+  // from, so it is guarded at today's value
+  EXPECT_LT(worst, 0.6);
   EXPECT_NEAR(registered["peak"]["lung_volume_change_ml"].get<double>(), truth["peak"]["lung_volume_change_ml"].get<double>(),
               0.1 * truth["peak"]["lung_volume_change_ml"].get<double>());
 }
 
-// Not met yet: the registration misses part of the dorsal dome's descent (D/D1 on L3 0.83-0.86
-// against 1.11; docs/measure.md says why). Disabled, not loosened.
+// Not met yet: the registration misses part of the dorsal dome's descent (D/D1 on L3 0.96
+// against 1.11 on the sample's 10 phases; docs/measure.md says why). Disabled, not
+// loosened. (The chest wall's 1.5 mm is met by the 10 warm-started phases: test_registration_sample.)
 TEST_F(MeasurePhantom, DISABLED_RegisteredDiaphragmRatiosWithinATenth) {
   const TempDir& d = *dir_;
   const auto truth = read_json(d / "truth.json"), registered = read_json(d / "registered.json");
   for (const char* line : {"L2", "L3"})
     EXPECT_NEAR(registered["peak"]["D_over_D1"][line].get<double>(), truth["peak"]["D_over_D1"][line].get<double>(), 0.1) << line;
-  EXPECT_LE(read_json(d / "registration.json")["phases"][1]["error_chest_wall"]["mean_mm"].get<double>(), 1.5);
 }
 
 TEST(MeasureStage, LandmarkPairsAndBadInput) {

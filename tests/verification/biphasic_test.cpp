@@ -195,7 +195,9 @@ TEST(Biphasic, KeptFactorsGiveTheDirectSolversConsolidation) {
   for (double x : {0.01, 0.1, 0.5}) time.output_times.push_back(x * tc);
   KrylovSettings tight;
   tight.tolerance = 1e-10;
-  const Recorded direct = run(pb, time), kept = run(pb, time, {}, true), kept_tight = run(pb, time, {}, true, tight);
+  NewtonSettings fixed;  // every solve to the Krylov tolerance: no inexact Newton forcing term
+  fixed.forcing_max = 0;
+  const Recorded direct = run(pb, time), kept = run(pb, time, {}, true), kept_tight = run(pb, time, fixed, true, tight);
   ASSERT_TRUE(direct.run.completed) << direct.run.failure;
   for (const Recorded* kr : {&kept, &kept_tight}) {
     ASSERT_TRUE(kr->run.completed) << kr->run.failure;
@@ -206,8 +208,8 @@ TEST(Biphasic, KeptFactorsGiveTheDirectSolversConsolidation) {
       worst = std::max(worst, (s.u - r.u).cwiseAbs().maxCoeff() / (P * H / (lambda + 2 * mu)));
     }
     const bool is_tight = kr == &kept_tight;
-    std::printf("kept factors, GMRES to %.0e: %d factorisations (direct: %d), %d GMRES iterations, largest difference %.2e (of P, of the final settlement)\n",
-                is_tight ? tight.tolerance : KrylovSettings{}.tolerance, kr->solver_times.factorisations, direct.solver_times.factorisations,
+    std::printf("kept factors, GMRES to %.0e%s: %d factorisations (direct: %d), %d GMRES iterations, largest difference %.2e (of P, of the final settlement)\n",
+                is_tight ? tight.tolerance : KrylovSettings{}.tolerance, is_tight ? "" : " or the forcing term", kr->solver_times.factorisations, direct.solver_times.factorisations,
                 kr->solver_times.krylov_iterations, worst);
     // to 1e-10 the solves are the direct ones; to the default 1e-4 (an inexact Newton) the
     // converged states differ by no more than Newton's own tolerances allow
@@ -217,6 +219,23 @@ TEST(Biphasic, KeptFactorsGiveTheDirectSolversConsolidation) {
     EXPECT_GT(kr->solver_times.krylov_iterations, 0);
   }
   EXPECT_LT(kept.solver_times.krylov_iterations, kept_tight.solver_times.krylov_iterations);
+  // The inexact Newton forcing term (newton.h, on by default) against every solve to the Krylov
+  // tolerance: the same consolidation to Newton's tolerances, in fewer GMRES iterations.
+  const Recorded kept_fixed = run(pb, time, fixed, true);
+  ASSERT_TRUE(kept_fixed.run.completed) << kept_fixed.run.failure;
+  double worst = 0;
+  for (const auto& [t, s] : direct.at) {
+    const MechanicsState& r = kept_fixed.at.at(t);
+    worst = std::max(worst, (s.p - r.p).cwiseAbs().maxCoeff() / P);
+    worst = std::max(worst, (s.u - r.u).cwiseAbs().maxCoeff() / (P * H / (lambda + 2 * mu)));
+  }
+  int newton_forcing = 0, newton_fixed = 0;
+  for (const auto& st : kept.run.steps) newton_forcing += st.iterations;
+  for (const auto& st : kept_fixed.run.steps) newton_fixed += st.iterations;
+  std::printf("every solve to %.0e: %d GMRES iterations, %d Newton iterations, largest difference %.2e; with the forcing term: %d GMRES, %d Newton\n",
+              KrylovSettings{}.tolerance, kept_fixed.solver_times.krylov_iterations, newton_fixed, worst, kept.solver_times.krylov_iterations, newton_forcing);
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(kept.solver_times.krylov_iterations, kept_fixed.solver_times.krylov_iterations);
 }
 
 // Load applied in a step of 1e-6 of the consolidation time: the undrained limit, in which the

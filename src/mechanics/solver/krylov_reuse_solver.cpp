@@ -1,5 +1,6 @@
 #include "mechanics/solver/krylov_reuse_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -93,6 +94,7 @@ bool KrylovReuseSolver::refactorise(const Eigen::SparseMatrix<double, Eigen::Col
 Eigen::VectorXd KrylovReuseSolver::solve(const Eigen::VectorXd& rhs) {
   last_iterations_ = 0;
   if (factors_match_) {
+    forcing_ = 0;
     Eigen::VectorXd x = direct_->solve(rhs);
     sum_times();
     ++solves_on_factors_;
@@ -102,7 +104,9 @@ Eigen::VectorXd KrylovReuseSolver::solve(const Eigen::VectorXd& rhs) {
   const auto t0 = Clock::now();
   Eigen::VectorXd x;
   bool converged = false;
-  const int its = gmres(K_, rhs, [&](const Eigen::VectorXd& v) { return direct_->solve(v); }, cfg_.tolerance, cfg_.max_iterations, x, converged);
+  const double tol = std::max(cfg_.tolerance, forcing_);
+  forcing_ = 0;
+  const int its = gmres(K_, rhs, [&](const Eigen::VectorXd& v) { return direct_->solve(v); }, tol, cfg_.max_iterations, x, converged);
   sum_times();
   times_.krylov_iterations += its;
   times_.krylov_s += since(t0);

@@ -56,6 +56,8 @@ class KrylovReuseSolver : public LinearSolver {
   std::string failure_reason() const override { return failure_.empty() ? direct_->failure_reason() : failure_; }
   // iterations of the last solve (0: solved with the factors of this very tangent)
   int last_iterations() const override { return last_iterations_; }
+  // the next solve stops at max(tolerance, eta)
+  void set_forcing(double eta) override { forcing_ = eta; }
 
  private:
   bool refactorise(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& K);
@@ -68,6 +70,7 @@ class KrylovReuseSolver : public LinearSolver {
   bool factors_match_ = false;  // ... of the last tangent given
   bool refactorise_next_ = false;
   int last_iterations_ = 0;
+  double forcing_ = 0;  // the next solve's relative residual, if looser than cfg_.tolerance
   int solves_on_factors_ = 0;      // solves since the last factorisation
   double iterations_on_factors_ = 0;  // their cost in iterations (a direct solve counts one)
   Eigen::Index rows_ = 0, nnz_ = 0;  // the pattern the factors belong to

@@ -39,6 +39,10 @@ class LinearSolver {
   virtual std::string failure_reason() const { return ""; }
   // Krylov iterations of the last solve (0 for a direct solve)
   virtual int last_iterations() const { return 0; }
+  // An iterative solver may stop the next solve at this relative residual |b - K x| / |b| (an
+  // inexact Newton method's forcing term, newton.h) instead of its own tighter tolerance; a
+  // direct solver ignores it.
+  virtual void set_forcing(double /*relative_residual*/) {}
   const LinearSolverTimes& times() const { return times_; }
 
  protected:

@@ -21,6 +21,22 @@ double displacement_norm(const MechanicsProblem& pb, const Eigen::VectorXd& x) {
 }
 }  // namespace
 
+double forcing_term(const NewtonSettings& cfg, int it, double residual_u, double residual_p, double previous_residual, double previous_eta,
+                    double u_target, double p_target) {
+  double eta = cfg.forcing_max;
+  if (it > 1 && previous_residual > 0) {
+    const double ratio = residual_u / previous_residual;
+    eta = cfg.forcing_gamma * ratio * ratio;
+    const double kept = cfg.forcing_gamma * previous_eta * previous_eta;
+    if (kept > 0.1) eta = std::max(eta, kept);
+  }
+  // what is left to reach the convergence test: no need to solve beyond half of it
+  double still_to_go = residual_u > 0 ? u_target / residual_u : 1;
+  if (residual_p > 0 && p_target > 0) still_to_go = std::min(still_to_go, p_target / residual_p);
+  eta = std::max(eta, 0.5 * still_to_go);
+  return std::min(eta, cfg.forcing_max);
+}
+
 NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const StepTime& when, LinearSolver& solver, const NewtonSettings& cfg,
                           NewtonTimes& times, const std::function<void(const NewtonIteration&)>& on_iteration) {
   NewtonResult result;
@@ -31,6 +47,7 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const S
   pb.impose_supports(s, when.t);  // the prescribed displacements of this time; the free unknowns follow
   const MechanicsState start = s;
   double r0 = 0, e0 = 0;
+  double previous_residual = 0, eta = 0;  // |R_u| at the start of the last iteration; its forcing term
   bool reuse = false;  // solve this iteration with the factorised tangent of the last
   AssemblyReport trial;  // the residual at the line search's last (accepted) point
   for (int it = 1; it <= cfg.max_iterations; ++it) {
@@ -55,6 +72,11 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const S
                                    why.empty() ? "a mechanism (too few supports?) or an unstable material state" : why);
       return result;
     }
+    if (cfg.forcing_max > 0) {
+      eta = forcing_term(cfg, it, rep.residual_u_norm, rep.residual_p_norm, previous_residual, eta, std::max(cfg.residual_tol * r0, cfg.force_floor), p_tol);
+      solver.set_forcing(eta);
+    }
+    previous_residual = rep.residual_u_norm;
     Eigen::VectorXd dx = solver.solve(-R);
     const int linear_iterations = solver.last_iterations();
     if (!dx.allFinite()) {

@@ -41,6 +41,16 @@ struct NewtonSettings {
   // give up on the step when |R_u| has not halved over this many iterations (0: never)
   int stagnation_window = 4;
   double reuse_tangent_below = 1e-3;  // of the first |R_u| (0: a fresh tangent every iteration)
+  // Inexact Newton (Eisenstat & Walker 1996, their choice 2, with Kelley's safeguard against
+  // over-solving): an iterative linear solver may stop each solve at the forcing term
+  //   eta_1 = forcing_max,  eta_k = forcing_gamma (|R_k| / |R_k-1|)^2,
+  // no smaller than forcing_gamma eta_k-1^2 while that exceeds 0.1 (a sudden drop of the ratio
+  // is not trusted at once), no smaller than half the residual still to go, 0.5 target / |R_k|
+  // (the last iteration needs no more), and at most forcing_max. Far from the answer a rough
+  // direction does as well as an exact one; near it eta falls with the residual, so Newton stays
+  // superlinear. The convergence test is unchanged. 0: every solve to the solver's tolerance.
+  double forcing_max = 0.1;
+  double forcing_gamma = 0.9;
 };
 
 struct NewtonIteration {
@@ -61,6 +71,13 @@ struct NewtonResult {
   double first_residual = 0;  // |R_u| at the start of the step, N
   std::vector<NewtonIteration> iterations;
 };
+
+// The forcing term of iteration `it` (1 first) whose start has force residual |R_u| =
+// residual_u and pressure residual |R_p| = residual_p, the last iteration having started at
+// previous_residual with forcing term previous_eta; u_target and p_target are the
+// convergence test's residuals (NewtonSettings::forcing_max says the rules).
+double forcing_term(const NewtonSettings& settings, int it, double residual_u, double residual_p, double previous_residual, double previous_eta,
+                    double u_target, double p_target);
 
 NewtonResult newton_solve(const MechanicsProblem& problem, MechanicsState& state, const StepTime& when, LinearSolver& solver,
                           const NewtonSettings& settings, NewtonTimes& times,

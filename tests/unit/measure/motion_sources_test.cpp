@@ -168,3 +168,51 @@ TEST(MotionMetrics, ARibIsMeasuredOnlyWhenMostOfItIsReached) {
 
 }  // namespace
 }  // namespace pneuma::measure
+
+namespace pneuma::measure {
+namespace {
+
+// A diaphragm sloping down dorsally, z = -180 - 0.5 (y - 0), 3 mm thick, around the line
+// x = -70, y = 0, as the reference builds its patch.
+MeasureReference sloped_dome_reference(double slope) {
+  const auto slab = test::structured_mesh(8, 12, 1, [&](const Eigen::Vector3d& u) {
+    const double x = -90 + 40 * u.x(), y = -30 + 60 * u.y();
+    return Eigen::Vector3d(x, y, -180 - slope * y - 3 * (1 - u.z()));
+  });
+  MeasureReference ref;
+  ref.line_top[0] = Eigen::Vector3d(-70, 0, -180);
+  ref.line_patch[0] = MeasureReference::LinePatch{.x = -70, .y = 0, .points = slab.points, .tets = slab.tets};
+  return ref;
+}
+
+std::vector<std::optional<Eigen::Vector3d>> moved_by(const MeasureReference& ref, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& u) {
+  std::vector<std::optional<Eigen::Vector3d>> out;
+  for (const auto& p : ref.all_points()) out.emplace_back(u(p));
+  return out;
+}
+
+}  // namespace
+
+// D is the surface's displacement along the line (diaphragm_line.h): a slide along the sloping
+// surface, which an image registration cannot see, moves no surface and gives D = 0, where the
+// material point on the line would have descended by slope x slide; a vertical descent gives
+// itself; a dorsal shift of a surface that slopes down dorsally raises it on the line by
+// slope x shift.
+TEST(MotionMetrics, DIsWhereTheMovedSurfaceCrossesTheLine) {
+  const double slope = 0.5;
+  const MeasureReference ref = sloped_dome_reference(slope);
+  const Eigen::Vector3d along = Eigen::Vector3d(0, 1, -slope).normalized();
+  const FrameMetrics slide = measure_frame(ref, moved_by(ref, [&](const Eigen::Vector3d&) { return Eigen::Vector3d(6 * along); }));
+  ASSERT_TRUE(slide.D_mm[0]);
+  EXPECT_NEAR(*slide.D_mm[0], 0, 1e-9);
+  const FrameMetrics descent = measure_frame(ref, moved_by(ref, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0.4, 0, -12); }));
+  EXPECT_NEAR(*descent.D_mm[0], 12, 1e-9);
+  const FrameMetrics dorsal = measure_frame(ref, moved_by(ref, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 5, 0); }));
+  EXPECT_NEAR(*dorsal.D_mm[0], -5 * slope, 1e-9) << "a dorsal shift of a dorsally descending surface raises it on the line";
+  // a motion that misses part of the patch falls back to the surface point's own displacement
+  auto partial = moved_by(ref, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 5, 0); });
+  partial.back().reset();
+  EXPECT_NEAR(*measure_frame(ref, partial).D_mm[0], 0, 1e-12);
+}
+
+}  // namespace pneuma::measure

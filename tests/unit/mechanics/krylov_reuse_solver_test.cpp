@@ -227,3 +227,35 @@ TEST(KrylovReuseSolver, ASingularLaterTangentFailsWithTheDirectSolversReason) {
   EXPECT_FALSE(x.allFinite());
   EXPECT_NE(solver.failure_reason().find("singular"), std::string::npos) << solver.failure_reason();
 }
+
+// The forcing term of an inexact Newton method (newton.h) loosens one solve, and only that one:
+// GMRES stops at the looser relative residual, in fewer iterations, and the next solve is back
+// at the solver's own tolerance; a forcing term tighter than the tolerance changes nothing.
+TEST(KrylovReuseSolver, AForcingTermLoosensTheNextSolveOnly) {
+  const int n = 300;
+  KrylovSettings cfg;
+  cfg.tolerance = 1e-10;
+  cfg.max_iterations = 200;
+  cfg.factorisation_cost = 1e4;  // keep the first factors throughout
+  KrylovReuseSolver solver(make_linear_solver(LinearSolverKind::Umfpack, false), cfg);
+  const Eigen::VectorXd b = rhs(n);
+  ASSERT_TRUE(solver.factorise(banded(n, 0.3, 0.5)));
+  solver.solve(b);
+  const Sparse K = banded(n, 0.45, 0.6);  // a later tangent: solved by GMRES on the first factors
+  ASSERT_TRUE(solver.factorise(K));
+  const Eigen::VectorXd tight = solver.solve(b);
+  const int tight_its = solver.last_iterations();
+  EXPECT_LT(relative_residual(K, tight, b), 1e-10);
+  solver.set_forcing(1e-3);
+  const Eigen::VectorXd loose = solver.solve(b);
+  const int loose_its = solver.last_iterations();
+  EXPECT_LT(relative_residual(K, loose, b), 1e-3);
+  EXPECT_GT(relative_residual(K, loose, b), 1e-10) << "it stopped early";
+  EXPECT_LT(loose_its, tight_its);
+  const Eigen::VectorXd again = solver.solve(b);  // the forcing term was for one solve
+  EXPECT_EQ(solver.last_iterations(), tight_its);
+  EXPECT_LT(relative_residual(K, again, b), 1e-10);
+  solver.set_forcing(1e-14);  // tighter than the tolerance: the tolerance holds
+  solver.solve(b);
+  EXPECT_EQ(solver.last_iterations(), tight_its);
+}

@@ -77,8 +77,12 @@ TEST(ScenarioBreathing, ReuseFactorsIsAutoTrueOrFalse) {
   EXPECT_DOUBLE_EQ(sc.krylov.tolerance, 1e-9);
   EXPECT_EQ(sc.krylov.max_iterations, 60);
   EXPECT_EQ(sc.krylov.refactorise_above, 20);
+  EXPECT_DOUBLE_EQ(sc.newton.forcing_max, 0.1) << "the inexact Newton forcing term is on by default";
+  EXPECT_DOUBLE_EQ(read("solver: {forcing_max: 0}\n").newton.forcing_max, 0);
+  EXPECT_TRUE(read("").time.extrapolate) << "the linear predictor is on by default";
+  EXPECT_FALSE(read("time: {end: 1, extrapolate: false}\n").time.extrapolate);
   for (const char* bad : {"solver: {reuse_factors: sometimes}\n", "solver: {krylov_tolerance: 0.5}\n", "solver: {krylov_max_iterations: 0}\n",
-                          "solver: {refactorise_above: -1}\n"}) {
+                          "solver: {refactorise_above: -1}\n", "solver: {forcing_max: 0.9}\n", "solver: {forcing_max: -0.1}\n"}) {
     try {
       read(bad);
       ADD_FAILURE() << "accepted: " << bad;
