@@ -29,19 +29,22 @@ DisplacementField to_field(const Grid& g, const std::vector<float>& d) {
   return field;
 }
 
+// The inverse of to_field: 3 floats a voxel, x fastest.
+std::vector<float> to_raw(const DisplacementField& field) {
+  std::vector<float> d(3 * field.data.size());
+  for (std::size_t i = 0; i < field.data.size(); ++i)
+    for (int a = 0; a < 3; ++a) d[3 * i + static_cast<std::size_t>(a)] = field.data[i][a];
+  return d;
+}
+
 }  // namespace
 
 DisplacementField register_demons(const Volume<float>& fixed, const Volume<float>& moving, const DemonsSettings& settings,
                                   DemonsReport* report, const std::function<void(unsigned, unsigned, double)>& progress,
                                   const DisplacementField* initial) {
   const detail::RawGrid raw = raw_grid(fixed, moving);
-  std::vector<float> start;
-  if (initial) {
-    if (!(initial->grid == fixed.grid)) throw InputError("registration: the initial field is not on the phases' grid");
-    start.resize(3 * initial->data.size());
-    for (std::size_t i = 0; i < initial->data.size(); ++i)
-      for (int a = 0; a < 3; ++a) start[3 * i + static_cast<std::size_t>(a)] = initial->data[i][a];
-  }
+  if (initial && !(initial->grid == fixed.grid)) throw InputError("registration: the initial field is not on the phases' grid");
+  const std::vector<float> start = initial ? to_raw(*initial) : std::vector<float>{};
   // Image noise exerts forces of its own in flat tissue; smoothing both images first damps them.
   const auto smoothed = [&](const Volume<float>& v) {
     if (settings.image_sigma_mm <= 0) return v;

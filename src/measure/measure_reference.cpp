@@ -22,10 +22,6 @@ std::optional<Eigen::Vector3d> position(const nlohmann::json& j, const char* key
   return Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
 }
 
-}  // namespace
-
-namespace {
-
 // The diaphragm's tetrahedra with a node within kLinePatchRadius (in x, y) of the line through
 // (x, y), nodes renumbered: wide enough for the surface to slide past the line, as the
 // dorsal dome does by several millimetres in a breath.

@@ -1,11 +1,11 @@
 #include "measure/motion_metrics.h"
 
-#include "measure/diaphragm_line.h"
-
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "measure/diaphragm_line.h"
 
 namespace pneuma::measure {
 
