@@ -103,13 +103,15 @@ steps:
       fields: fourdct/registration/fields
       report: fourdct/registration/registration_report.json
 
-  # The motion metrics (DESIGN.md's definitions) of the registered 4D-CT ...
+  # The motion metrics (DESIGN.md's definitions) of the registered 4D-CT, with D along L1-L3
+  # read off its phase images as the thesis did (docs/measure.md) ...
   measure_fourdct:
     stage: measure
     inputs:
       model: "${fibres.model}"
       landmarks: "${fibres.landmarks}"
       fields: "${register_fourdct.fields}"
+      fourdct: "${case.fourdct}"
       tissue: "${labels.tissue}"
     outputs:
       metrics: measure/fourdct/metrics.json

@@ -114,7 +114,7 @@ pneuma_warnings(pneuma_simulation)
 # Measurements: rib angles, diaphragm lines, volumes, landmark statistics (DESIGN.md's definitions).
 add_library(pneuma_measure STATIC measure/tet_locator.cpp measure/rib_rotation.cpp measure/diaphragm_line.cpp
             measure/motion_metrics.cpp measure/measure_reference.cpp measure/mesh_motion.cpp measure/field_motion.cpp
-            measure/landmark_pairs.cpp measure/field_error.cpp)
+            measure/landmark_pairs.cpp measure/field_error.cpp measure/diaphragm_image_line.cpp)
 target_link_libraries(pneuma_measure PUBLIC pneuma_core pneuma_anatomy nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 pneuma_warnings(pneuma_measure)
 

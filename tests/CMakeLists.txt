@@ -119,6 +119,7 @@ target_include_directories(test_simulation PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_simulation PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pneuma_test(test_measure
   SOURCES unit/measure/rib_rotation_test.cpp unit/measure/motion_sources_test.cpp unit/measure/landmark_pairs_test.cpp
+          unit/measure/diaphragm_image_line_test.cpp
   LIBS pneuma_measure pneuma_anatomy)
 target_include_directories(test_measure PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_measure PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -137,7 +137,13 @@ static nlohmann::json frame_json(const FrameMetrics& f) {
   }
   j["D_mm"] = D;
   j["D_over_D1"] = ratio;
+  if (f.D_field_mm[0] || f.D_field_mm[1] || f.D_field_mm[2]) {
+    nlohmann::json field = nlohmann::json::object();
+    for (std::size_t l = 0; l < 3; ++l) field[kLines[l]] = opt(f.D_field_mm[l]);
+    j["D_field_mm"] = field;
+  }
   j["mtddcd_mm"] = opt(f.mtddcd_mm);
+  if (f.mtddcd_field_mm) j["mtddcd_field_mm"] = opt(f.mtddcd_field_mm);
   if (f.sternum_displacement_mm)
     j["sternum_displacement_mm"] = {round6(f.sternum_displacement_mm->x()), round6(f.sternum_displacement_mm->y()), round6(f.sternum_displacement_mm->z())};
   else

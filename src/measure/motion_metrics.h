@@ -53,7 +53,11 @@ struct FrameMetrics {
   };
   std::vector<Rib> ribs;
   std::array<std::optional<double>, 3> D_mm;  // craniocaudal displacement of the surface along L1-L3, positive caudal
+  // A 4D-CT measured with its phase images: D_mm (and mtddcd_mm) is read off the images' lung floor
+  // (diaphragm_image_line.h), and this is what the registered field alone gives, for comparison.
+  std::array<std::optional<double>, 3> D_field_mm;
   std::optional<double> mtddcd_mm;            // positive caudal
+  std::optional<double> mtddcd_field_mm;      // the same, of the registered field, where mtddcd_mm is read off images
   std::optional<Eigen::Vector3d> sternum_displacement_mm;
   std::optional<double> sternum_ventral_mm;
   // Mean dorsal displacement of the loading surface's points the motion reaches: where a CPR

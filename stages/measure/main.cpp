@@ -18,6 +18,7 @@
 #include "io/csv_table.h"
 #include "io/stage_cli.h"
 #include "io/vtk_mesh_io.h"
+#include "measure/diaphragm_image_line.h"
 #include "measure/field_motion.h"
 #include "measure/landmark_pairs.h"
 #include "measure/measure_reference.h"
@@ -163,6 +164,64 @@ std::map<int, fs::path> field_files(const fs::path& dir) {
   return files;
 }
 
+// D along L1-L3 and MTDDCD read off the phase images (`fourdct`, phase_NN as the fields are
+// numbered; 00 the reference), as the thesis read them off the 4D-CT: the lung's floor on each
+// line and at the dome apex, followed from phase to phase (each searched near the one before),
+// D = its height in 00 minus its height in the phase. The fields' own values stay beside them
+// (D_field_mm, mtddcd_field_mm).
+void diaphragm_lines_from_images(const fs::path& dir, const measure::MeasureReference& ref, std::vector<FrameMetrics>& frames,
+                                 const std::vector<int>& phase_of_frame, std::vector<std::string>& notes) {
+  const auto images = numbered_image_files(dir, "phase");
+  if (!images.count(0)) throw InputError(dir.string() + ": no phase_00 image (the reference phase the fields map to)");
+  for (int phase : phase_of_frame)
+    if (!images.count(phase)) throw InputError(fmt::format("{}: no phase_{:02d} image for displacement_{:02d}", dir.string(), phase, phase));
+  // L1, L2, L3 and the dome apex (MTDDCD)
+  constexpr std::size_t kReadings = 4;
+  const char* names[kReadings] = {"L1", "L2", "L3", "the dome apex"};
+  const std::array<std::optional<Eigen::Vector3d>, kReadings> at = {ref.line_top[0], ref.line_top[1], ref.line_top[2], ref.dome_apex};
+  auto value = [](FrameMetrics& f, std::size_t r) -> std::optional<double>& { return r < 3 ? f.D_mm[r] : f.mtddcd_mm; };
+  auto field_value = [](FrameMetrics& f, std::size_t r) -> std::optional<double>& { return r < 3 ? f.D_field_mm[r] : f.mtddcd_field_mm; };
+  std::array<std::optional<double>, kReadings> reference, previous;
+  std::array<std::vector<int>, kReadings> missed;
+  for (std::size_t r = 0; r < kReadings; ++r)
+    if (at[r]) previous[r] = at[r]->z();
+  auto floors = [&](int phase) {
+    const Volume<float> ct = imaging::read_intensity_image(images.at(phase));
+    std::array<std::optional<double>, kReadings> z;
+    for (std::size_t r = 0; r < kReadings; ++r)
+      if (previous[r]) z[r] = measure::lung_floor_on_vertical_line(ct, at[r]->x(), at[r]->y(), *previous[r]);
+    return z;
+  };
+  reference = floors(0);
+  for (std::size_t r = 0; r < kReadings; ++r)
+    if (at[r] && !reference[r]) notes.push_back(fmt::format("{}: no lung floor near the diaphragm in phase_00, so from the fields there", names[r]));
+  previous = reference;
+  Progress progress("read the diaphragm off the phase images", static_cast<std::int64_t>(frames.size()));
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const auto z = phase_of_frame[f] == 0 ? reference : floors(phase_of_frame[f]);
+    for (std::size_t r = 0; r < kReadings; ++r) {
+      if (!reference[r]) continue;
+      field_value(frames[f], r) = value(frames[f], r);
+      if (z[r]) {
+        value(frames[f], r) = *reference[r] - *z[r];
+        previous[r] = z[r];
+      } else {
+        missed[r].push_back(phase_of_frame[f]);
+      }
+    }
+    progress.update(static_cast<std::int64_t>(f + 1), frames[f].name);
+  }
+  progress.finish();
+  bool all = true;
+  for (std::size_t r = 0; r < kReadings; ++r)
+    if (!missed[r].empty()) {
+      all = false;
+      notes.push_back(fmt::format("{}: no lung floor near it in phases {}, so from the fields there", names[r], fmt::join(missed[r], ", ")));
+    }
+  notes.push_back(fmt::format("D along L1-L3 and MTDDCD read off the phase images{} (the lung's floor; the registered field's own values as D_field_mm, mtddcd_field_mm)",
+                              all ? "" : " where the lung's floor is found"));
+}
+
 std::vector<FrameMetrics> measure_fields(const StageContext& ctx, std::vector<std::string>& notes) {
   auto ref = model_reference(ctx, "displacement fields");
   const auto files = field_files(ctx.input("fields"));
@@ -174,6 +233,7 @@ std::vector<FrameMetrics> measure_fields(const StageContext& ctx, std::vector<st
   std::vector<FrameMetrics> frames;
   bool ribs_from_voxels = false;
   std::vector<Eigen::Vector3d> query;
+  std::vector<int> phase_of_frame;
   Progress progress("measure the displacement fields", static_cast<std::int64_t>(files.size()));
   std::int64_t done = 0;
   for (const auto& [phase, file] : files) {
@@ -189,9 +249,11 @@ std::vector<FrameMetrics> measure_fields(const StageContext& ctx, std::vector<st
     f.name = file.filename().string();
     if (tissue) f.lung_volume_change_ml = measure::field_lung_volume_change_ml(field, *tissue);
     frames.push_back(f);
+    phase_of_frame.push_back(phase);
     progress.update(++done, f.name);
   }
   progress.finish();
+  if (ctx.has_input("fourdct")) diaphragm_lines_from_images(ctx.input("fourdct"), ref, frames, phase_of_frame, notes);
   if (!tissue) notes.push_back("no --tissue: rib angles from the model's rib nodes, no lung volume");
   notes.insert(notes.end(), ref.notes.begin(), ref.notes.end());
   return frames;
@@ -250,6 +312,7 @@ void run(StageContext& ctx) {
   const int sources = ctx.has_input("results") + ctx.has_input("fields") + ctx.has_input("pairs");
   if (sources != 1) throw UsageError("give exactly one motion: --results (a solve), --fields (displacement fields) or --pairs (landmark files)");
   const std::string kind = ctx.has_input("results") ? "simulation" : ctx.has_input("fields") ? "fields" : "landmarks";
+  if (ctx.has_input("fourdct") && kind != "fields") throw UsageError("--fourdct (the phase images) goes with --fields (their registered displacement fields)");
   std::string name = ctx.params()["name"].get<std::string>();
   if (name.empty()) name = kind;
   nlohmann::json metrics;
@@ -258,8 +321,8 @@ void run(StageContext& ctx) {
   metrics["source"] = kind;
   metrics["definitions"] =
       "DESIGN.md 'Measurement definitions': rib angles from the best-fit rigid motion of each rib (theta bucket-handle, omega "
-      "pump-handle, degrees); D: craniocaudal displacement (mm, positive caudal) of the upper diaphragm surface point on L1-L3 in "
-      "the reference state; MTDDCD: that of the right dome apex; sternum_ventral: ventral displacement of point a (mm)";
+      "pump-handle, degrees); D: craniocaudal displacement (mm, positive caudal) of where the upper diaphragm surface crosses "
+      "L1-L3 (for a 4D-CT with its phase images: where the lung's floor crosses the line, read off the images; so MTDDCD too); MTDDCD: that of the right dome apex; sternum_ventral: ventral displacement of point a (mm)";
   std::vector<std::string> notes;
   std::vector<FrameMetrics> frames;
   std::string pairs_table;

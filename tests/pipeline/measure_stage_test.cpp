@@ -43,7 +43,8 @@ class MeasurePhantom : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     r = run(*dir_, "pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", "4dct", "--tissue", "tissue.nii.gz", "--metrics", "truth.json", "-q"});
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    r = run(*dir_, "pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", "registered", "--tissue", "tissue.nii.gz", "--metrics", "registered.json", "-q"});
+    r = run(*dir_, "pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", "registered", "--fourdct", "4dct", "--tissue", "tissue.nii.gz",
+                                      "--metrics", "registered.json", "-q"});
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   static void TearDownTestSuite() { dir_.reset(); }
@@ -228,14 +229,33 @@ TEST_F(MeasurePhantom, RegistrationFollowsTheLungsAndTheRibs) {
               0.1 * truth["peak"]["lung_volume_change_ml"].get<double>());
 }
 
-// Not met yet: the registration misses part of the dorsal dome's descent (D/D1 on L3 0.96
-// against 1.11 on the sample's 10 phases; docs/measure.md says why). Disabled, not
-// loosened. (The chest wall's 1.5 mm is met by the 10 warm-started phases: test_registration_sample.)
-TEST_F(MeasurePhantom, DISABLED_RegisteredDiaphragmRatiosWithinATenth) {
+// The D/D1 within 0.1 of the ground truth's, D read off the phase images' lung floor
+// (the thesis's way; the registered field alone misses part of the steep dorsal dome's descent,
+// docs/measure.md, and is kept beside as D_field_mm).
+TEST_F(MeasurePhantom, FourDctDiaphragmRatiosWithinATenth) {
   const TempDir& d = *dir_;
   const auto truth = read_json(d / "truth.json"), registered = read_json(d / "registered.json");
-  for (const char* line : {"L2", "L3"})
-    EXPECT_NEAR(registered["peak"]["D_over_D1"][line].get<double>(), truth["peak"]["D_over_D1"][line].get<double>(), 0.1) << line;
+  for (const char* line : {"L2", "L3"}) {
+    const double ratio = registered["peak"]["D_over_D1"][line].get<double>(), expected = truth["peak"]["D_over_D1"][line].get<double>();
+    std::cout << line << ": D/D1 " << ratio << " from the images (the field alone: "
+              << registered["peak"]["D_field_mm"][line].get<double>() / registered["peak"]["D_field_mm"]["L1"].get<double>() << "), truth " << expected << "\n";
+    EXPECT_NEAR(ratio, expected, 0.1) << line;
+  }
+  for (const char* line : {"L1", "L2", "L3"})
+    EXPECT_NEAR(registered["peak"]["D_mm"][line].get<double>(), truth["peak"]["D_mm"][line].get<double>(), 0.5) << line << ": D itself, to a sixth of the voxel";
+  EXPECT_NEAR(registered["peak"]["mtddcd_mm"].get<double>(), truth["peak"]["mtddcd_mm"].get<double>(), 0.5) << "the apex, read off the images too";
+  EXPECT_TRUE(registered["peak"]["mtddcd_field_mm"].is_number()) << "the field's own, kept beside";
+  bool noted = false;
+  for (const auto& n : registered["notes"]) noted |= n.get<std::string>().find("read off the phase images") != std::string::npos;
+  EXPECT_TRUE(noted) << registered["notes"].dump();
+  // phase images that do not match the fields: refused, naming what is missing
+  fs::create_directories(d / "no_reference");
+  fs::copy_file(d / "4dct" / "phase_01.nii.gz", d / "no_reference" / "phase_01.nii.gz", fs::copy_options::overwrite_existing);
+  const ProcessResult r = run(d, "pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", "registered", "--fourdct", "no_reference",
+                                                    "--metrics", "bad.json"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("no phase_00"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "bad.json"));
 }
 
 TEST(MeasureStage, LandmarkPairsAndBadInput) {
@@ -262,6 +282,7 @@ TEST(MeasureStage, LandmarkPairsAndBadInput) {
       {{"--fields", "fields"}, "--model and --landmarks"},
       {{"--pairs", "a.txt", "--pairs", "b.txt"}, "dirlab_spacing_mm"},
       {{"--pairs", "broken.csv"}, "broken.csv:2"},
+      {{"--pairs", "pairs.csv", "--fourdct", "fields"}, "goes with --fields"},
   };
   for (const auto& c : cases) {
     auto args = c.args;

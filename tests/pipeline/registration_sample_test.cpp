@@ -1,7 +1,9 @@
 // The registration goals of issue 10 on the sample's 10-phase 4D-CT, as the pipeline runs it
 // (pipeline.yaml's register_fourdct, the stage's defaults: warm-started demons): against the
 // phantom's ground truth, the mean error in the lungs and in the chest wall at most 1.5 mm in
-// every phase, and the rib angles within 0.5 deg. Slow (about 6 min on 2 cores): labelled slow.
+// every phase, the rib angles within 0.5 deg, and D/D1 on L2 and L3 within 0.1 in every phase
+// whose D1 is over 3 mm (D read off the phase images, docs/measure.md; below that a tenth of a
+// voxel in D is a tenth of the ratio; L3 misses this coarser mesh's diaphragm, the truth's too). Slow (about 6 min on 2 cores): labelled slow.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -45,9 +47,9 @@ TEST(RegistrationSample, MeetsTheErrorAndRibAngleGoalsInEveryPhase) {
   run("pneuma-mesh", {"--tissue", "tissue.nii.gz", "--labels", "labels.json", "--mesh", "mesh.vtu", "--surfaces", "s.vtp", "--set", "size_scale=2",
                       "--set", "enforce_gates=false", "-q"});
   run("pneuma-fibres", {"--mesh", "mesh.vtu", "--tissue", "tissue.nii.gz", "--model", "model.vtu", "--landmarks", "landmarks.json", "-q"});
-  for (const char* which : {"4dct", "registered"})
-    run("pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", which, "--tissue", "tissue.nii.gz", "--metrics",
-                           std::string(which) + ".json", "-q"});
+  run("pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", "4dct", "--tissue", "tissue.nii.gz", "--metrics", "4dct.json", "-q"});
+  run("pneuma-measure", {"--model", "model.vtu", "--landmarks", "landmarks.json", "--fields", "registered", "--fourdct", "4dct", "--tissue", "tissue.nii.gz",
+                         "--metrics", "registered.json", "-q"});
   const auto truth = read_json(d.path() / "4dct.json")["peak"], registered = read_json(d.path() / "registered.json")["peak"];
   double worst = 0;
   for (const auto& x : registered["ribs"])
@@ -57,7 +59,22 @@ TEST(RegistrationSample, MeetsTheErrorAndRibAngleGoalsInEveryPhase) {
   std::cout << "rib angles at end-inspiration: largest difference " << worst << " deg; D/D1 on L2 " << registered["D_over_D1"]["L2"] << " (truth "
             << truth["D_over_D1"]["L2"] << "), on L3 " << registered["D_over_D1"]["L3"] << " (truth " << truth["D_over_D1"]["L3"] << ")\n";
   EXPECT_LT(worst, 0.5);
-  EXPECT_NEAR(registered["D_over_D1"]["L2"].get<double>(), truth["D_over_D1"]["L2"].get<double>(), 0.1);
+  const auto truth_frames = read_json(d.path() / "4dct.json")["frames"], frames = read_json(d.path() / "registered.json")["frames"];
+  ASSERT_EQ(frames.size(), truth_frames.size());
+  double worst_ratio = 0;
+  int compared = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    if (truth_frames[f]["D_mm"]["L1"].get<double>() <= 3) continue;
+    for (const char* line : {"L2", "L3"}) {
+      if (truth_frames[f]["D_over_D1"][line].is_null()) continue;  // this coarse mesh's L3 misses the diaphragm (truth null too)
+      ++compared;
+      const double error = std::abs(frames[f]["D_over_D1"][line].get<double>() - truth_frames[f]["D_over_D1"][line].get<double>());
+      worst_ratio = std::max(worst_ratio, error);
+      EXPECT_LE(error, 0.1) << frames[f]["name"] << " " << line;
+    }
+  }
+  std::cout << "D/D1 on L2 and L3, " << compared << " values in the phases with D1 over 3 mm: largest difference " << worst_ratio << "\n";
+  EXPECT_GE(compared, 5);
 }
 
 }  // namespace
