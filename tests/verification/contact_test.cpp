@@ -8,6 +8,7 @@
 // reaction are P times the upper block's area), frictionless (no sideways force is needed to
 // slide it), the penetration is the penalty law's P / penalty and within the tolerance, and the
 // slave surface slid the full millimetre.
+
 #include <gtest/gtest.h>
 
 #include "mechanics/assembly/mechanics_problem.h"
@@ -73,4 +74,43 @@ TEST(Contact, BlockSlidingOnABlockIsFrictionlessInBalanceAndDoesNotPenetrate) {
   EXPECT_NEAR(cs.max_penetration, P / penalty, 0.02 * P / penalty);
   EXPECT_LT(cs.max_penetration, 1.1e-3);  // the tolerance the penalty was chosen for
   for (int v : upper.nodes_on(2, 0)) EXPECT_NEAR(s.u(3 * (v + offset)), slide, 1e-6);
+}
+
+// A node on both surfaces of a pair (the tied border of a split interface, docs/breathing.md)
+// is joined to both sides and cannot separate: it is no slave node. Here the master surface
+// folds under itself, as a voxel-derived interface can at a step: node D, a corner of master
+// face G and of slave face H, lies 0.2 mm behind master face F, inside its outline. As a slave
+// node it would be pressed out through F at rest (on the anatomy, such nodes wrecked the first
+// step: the solve of docs/breathing.md failed at every cut-back).
+TEST(Contact, ANodeOnBothSurfacesIsNoSlaveNode) {
+  // lower tet (A, B, C, E) under face F = ABC; a second lower tet (D, P, Q, R) with face G = DPQ;
+  // an upper tet (D, S, T, V) with face H = DST
+  const std::vector<Eigen::Vector3d> X = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, -4},        // A B C E
+                                          {1, 1, -0.2}, {3, 1, -2}, {1, 3, -2}, {1, 1, -3},    // D P Q R
+                                          {3, 1, 2}, {1, 3, 2}, {1, 1, 3}};                    // S T V
+  enum { A, B, C, E, D, P, Q, R, S, T, V };
+  std::vector<std::array<int, 4>> tets = {{A, B, C, E}, {D, P, Q, R}, {D, S, T, V}};
+  for (auto& t : tets) {  // positively oriented
+    if ((X[static_cast<std::size_t>(t[1])] - X[static_cast<std::size_t>(t[0])]).cross(X[static_cast<std::size_t>(t[2])] - X[static_cast<std::size_t>(t[0])]).dot(X[static_cast<std::size_t>(t[3])] - X[static_cast<std::size_t>(t[0])]) < 0)
+      std::swap(t[1], t[2]);
+  }
+  FeModel m = test::single_law_model(X, tets, test::linear_elastic_law(10, 0.3), "solid");
+  FixedSupport all_but_D;
+  all_but_D.name = "all_but_D";
+  for (int v = 0; v < static_cast<int>(X.size()); ++v)
+    if (v != D) all_but_D.nodes.push_back(v);
+  m.supports.push_back(all_but_D);
+  ContactPair c;
+  c.name = "folded";
+  c.master_faces = {{A, B, C}, {D, P, Q}};  // F: normal +z, out of the lower tet
+  c.slave_faces = {{D, S, T}};              // H
+  c.penalty = 10;
+  c.search_radius = 5;
+  m.contacts.push_back(c);
+  const MechanicsProblem pb(m);
+  MechanicsState s = pb.initial_state();
+  EXPECT_EQ(pb.contact_state(s, 0).active, 0) << "D is behind F by 0.2 mm, but it is no slave node";
+  Eigen::VectorXd residual;
+  pb.assemble(s, StepTime(0.0), residual, nullptr);
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-12) << "no force on D at rest";
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -195,8 +196,13 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
       const double A = 0.5 * (model_.points[static_cast<std::size_t>(t[1])] - X0).cross(model_.points[static_cast<std::size_t>(t[2])] - X0).norm();
       for (int v : t) area[v] += A / 3;
     }
+    // a node on both surfaces is joined to both sides (a tied border of a split interface): it
+    // cannot separate, and pressing it on the master faces around it would only push the mesh
+    std::set<int> master_nodes;
+    for (const auto& t : c.master_faces) master_nodes.insert(t.begin(), t.end());
     std::vector<SlaveNode> nodes;
     for (const auto& [v, A] : area) {
+      if (master_nodes.count(v)) continue;
       SlaveNode sn{v, A, {}};
       const Eigen::Vector3d& X = model_.points[static_cast<std::size_t>(v)];
       for (std::size_t f = 0; f < c.master_faces.size(); ++f) {
