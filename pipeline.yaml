@@ -338,6 +338,33 @@ steps:
       log: breathing/quiet_resistance/solver_log.json
       pictures: breathing/quiet_resistance/pictures
 
+  # ... and with the diaphragm sliding on the chest wall (thesis §3.1.1; docs/breathing.md,
+  # "Diaphragm on the chest wall"), measured like the breath without it.
+  solve_quiet_breathing_contact:
+    stage: solve
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      scenario: config/scenarios/ch4_quiet_breathing_contact.yaml
+    outputs:
+      results: breathing/quiet_contact/results
+      probes: breathing/quiet_contact/probes.csv
+      log: breathing/quiet_contact/solver_log.json
+      pictures: breathing/quiet_contact/pictures
+
+  measure_quiet_breathing_contact:
+    stage: measure
+    inputs:
+      model: "${fibres_breathing.model}"
+      landmarks: "${fibres_breathing.landmarks}"
+      results: "${solve_quiet_breathing_contact.results}"
+      probes: "${solve_quiet_breathing_contact.probes}"
+    outputs:
+      metrics: measure/quiet_breathing_contact/metrics.json
+      tables: measure/quiet_breathing_contact/tables
+    params:
+      name: "simulation: quiet breathing, diaphragm sliding"
+
   # Thesis chapter 5 on the breathing model (config/scenarios/cpr/, docs/cpr.md): one chest
   # compression (400 N on the lower sternum) under each of the five airway schedules, the heart's
   # blood draining into the preload and afterload Windkessels; then the study that compares them
@@ -709,7 +736,7 @@ steps:
 targets:
   intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
   thorax: [solve_thorax_intercostals, solve_thorax_diaphragm, solve_thorax_both]
-  breathing: [solve_quiet_breathing, measure_quiet_breathing, report_breathing, solve_quiet_breathing_resistance]
+  breathing: [solve_quiet_breathing, measure_quiet_breathing, report_breathing, solve_quiet_breathing_resistance, solve_quiet_breathing_contact, measure_quiet_breathing_contact]
   cpr: [solve_cpr_open, solve_cpr_occluded, solve_cpr_open_occluded, solve_cpr_occluded_open, solve_cpr_occluded_open_occluded_open, cpr_study, report_cpr]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 

@@ -19,10 +19,13 @@ std::array<int, 3> sorted(std::array<int, 3> f) {
   return f;
 }
 
-bool insertion_side(int label) {
+std::string group_of(int label) {
   const auto d = schema::describe(static_cast<std::uint8_t>(label));
-  if (!d) return false;
-  const std::string g = schema::material_group(d->tissue);
+  return d ? schema::material_group(d->tissue) : std::string();
+}
+
+bool insertion_side(int label) {
+  const std::string g = group_of(label);
   return g == "abdomen" || g == "soft_tissue";
 }
 
@@ -56,6 +59,7 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
       if (auto it = owners.find(sorted(f)); it != owners.end()) it->second.push_back(static_cast<int>(e));
     }
   std::set<int> slave_labels;
+  std::set<std::string> sides;  // the material groups on either side of the interface
   std::vector<std::array<int, 3>> interface;
   for (const auto& f : faces) {
     const Eigen::Vector3d& X0 = fe.points[static_cast<std::size_t>(f[0])];
@@ -68,10 +72,16 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
       ((opposite - X0).dot(n) < 0 ? slave : master) = e;
     }
     if (slave < 0 || master < 0) continue;  // one side is not in the model: nothing to slide on
+    if (!c.sliding_groups.empty() && std::find(c.sliding_groups.begin(), c.sliding_groups.end(), group_of(built.labels[static_cast<std::size_t>(slave)])) == c.sliding_groups.end())
+      continue;
     slave_labels.insert(built.labels[static_cast<std::size_t>(slave)]);
+    sides.insert(group_of(built.labels[static_cast<std::size_t>(slave)]));
+    sides.insert(group_of(built.labels[static_cast<std::size_t>(master)]));
     interface.push_back(f);
   }
-  if (interface.empty()) throw InputError(fmt::format("contact '{}': none of its faces has kept tissue on both sides", c.set));
+  if (interface.empty())
+    throw InputError(fmt::format("contact '{}': none of its faces has kept tissue on both sides{}", c.set,
+                                 c.sliding_groups.empty() ? "" : fmt::format(" with the sliding side of {}", fmt::join(c.sliding_groups, ", "))));
   // tied: the lower border (nodes of abdomen or soft-tissue elements in the full model) and a band about it
   std::vector<char> border_node(mesh.points.size(), 0);
   for (std::size_t e = 0; e < mesh.tets.size(); ++e)
@@ -79,9 +89,20 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
       for (int v : mesh.tets[e]) border_node[static_cast<std::size_t>(v)] = 1;
   std::set<int> nodes;
   for (const auto& f : interface) nodes.insert(f.begin(), f.end());
+  // ... and where a third solved tissue meets the interface (the pleural layer at the costophrenic
+  // recess): a crack running into it would leave that tissue's elements joined to one side
+  // there and to the other a node away, and a sliding interface would tear them
+  std::vector<char> third_tissue(fe.points.size(), 0);
+  for (std::size_t e = 0; e < fe.tets.size(); ++e)
+    if (!sides.count(group_of(built.labels[e])))
+      for (int v : fe.tets[e]) third_tissue[static_cast<std::size_t>(v)] = 1;
   std::vector<int> border;
-  for (int v : nodes)
-    if (border_node[static_cast<std::size_t>(built.model_node[static_cast<std::size_t>(v)])]) border.push_back(v);
+  int at_third = 0;
+  for (int v : nodes) {
+    const bool insertion = border_node[static_cast<std::size_t>(built.model_node[static_cast<std::size_t>(v)])];
+    if (insertion || third_tissue[static_cast<std::size_t>(v)]) border.push_back(v);
+    at_third += !insertion && third_tissue[static_cast<std::size_t>(v)];
+  }
   std::map<int, int> copy_of;
   int tied = 0;
   for (int v : nodes) {
@@ -115,11 +136,27 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
     pair.slave_faces.push_back(s);
     pair.master_faces.push_back({f[0], f[2], f[1]});
   }
+  if (c.small_sliding) {
+    // each split node's twin normal: its master faces' area-weighted mean, out of the master
+    std::map<int, Eigen::Vector3d> normal;
+    for (const auto& m : pair.master_faces) {
+      const Eigen::Vector3d& X0 = fe.points[static_cast<std::size_t>(m[0])];
+      const Eigen::Vector3d n = (fe.points[static_cast<std::size_t>(m[1])] - X0).cross(fe.points[static_cast<std::size_t>(m[2])] - X0);
+      for (int v : m)
+        if (copy_of.count(v)) normal.try_emplace(v, Eigen::Vector3d::Zero()).first->second += n;
+    }
+    for (const auto& [original, copy] : copy_of) {
+      const Eigen::Vector3d n = normal.at(original);
+      if (n.norm() <= 0) continue;  // faces that cancel: no plane to slide on (the node stays free)
+      pair.twins.push_back({copy, original, n.normalized()});
+    }
+  }
   fe.contacts.push_back(std::move(pair));
   std::string who;
   for (int l : slave_labels) who += (who.empty() ? "" : ", ") + schema::label_name(static_cast<std::uint8_t>(l));
-  built.notes.push_back(fmt::format("contact '{}': {} faces; {} nodes of the sliding side ({}) split off, {} kept joined within {} mm of its lower border{}", c.set,
-                                    interface.size(), copy_of.size(), who, tied, c.tied_band, border.empty() ? " (no lower border found: all of it slides)" : ""));
+  built.notes.push_back(fmt::format("contact '{}': {} faces; {} nodes of the sliding side ({}) split off, {} kept joined within {} mm of its borders (its lower border, and {} nodes "
+                                    "where another tissue meets it){}",
+                                    c.set, interface.size(), copy_of.size(), who, tied, c.tied_band, at_third, border.empty() ? " (no border found: all of it slides)" : ""));
 }
 
 }  // namespace pneuma::simulation

@@ -13,6 +13,12 @@ namespace pneuma::simulation {
 
 namespace {
 
+// The scenario's material groups (schema::material_group's names).
+const std::vector<std::string>& material_groups() {
+  static const std::vector<std::string> groups = {"bone", "cartilage", "tendon", "intercostal_muscle", "diaphragm_muscle", "lung", "pleura", "heart", "abdomen", "soft_tissue", "mediastinum", "endothoracic"};
+  return groups;
+}
+
 using mechanics::Curve;
 
 // The quiet-breathing activation of Albanese et al. 2016 (REFERENCES.md): over a period T with
@@ -101,7 +107,7 @@ double positive(const YamlDocument& doc, const YAML::Node& n, const std::string&
 MaterialSpec read_material(const YamlDocument& doc, const YAML::Node& key, const YAML::Node& n) {
   MaterialSpec m;
   m.group = doc.as_string(key, "material group");
-  static const std::vector<std::string> groups = {"bone", "cartilage", "tendon", "intercostal_muscle", "diaphragm_muscle", "lung", "pleura", "heart", "abdomen", "soft_tissue", "mediastinum", "endothoracic"};
+  const std::vector<std::string>& groups = material_groups();
   if (std::find(groups.begin(), groups.end(), m.group) == groups.end())
     doc.fail(key, "unknown material group '" + m.group + "' (bone, cartilage, tendon, intercostal_muscle, diaphragm_muscle, lung, pleura, heart, abdomen, soft_tissue, mediastinum, endothoracic)");
   const std::string what = "materials." + m.group;
@@ -322,11 +328,23 @@ ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size
   ContactSpec c;
   const std::string what = fmt::format("contacts[{}]", index);
   doc.require_map(n, what);
-  doc.allow_keys(n, {"set", "penalty", "search_radius", "tied_band"}, what);
+  doc.allow_keys(n, {"set", "penalty", "search_radius", "tied_band", "sliding", "sliding_groups"}, what);
   c.set = doc.as_string(doc.required(n, "set", what), what + ".set");
   if (n["penalty"]) c.penalty = positive(doc, n["penalty"], what + ".penalty (MPa/mm)");
   if (n["search_radius"]) c.search_radius = positive(doc, n["search_radius"], what + ".search_radius (mm)");
   if (n["tied_band"]) c.tied_band = positive(doc, n["tied_band"], what + ".tied_band (mm)", true);
+  if (n["sliding_groups"])
+    for (const std::string& g : doc.as_string_list(n["sliding_groups"], what + ".sliding_groups")) {
+      if (std::find(material_groups().begin(), material_groups().end(), g) == material_groups().end())
+        doc.fail(n["sliding_groups"], fmt::format("{}.sliding_groups: unknown material group '{}' ({})", what, g, fmt::join(material_groups(), ", ")));
+      c.sliding_groups.push_back(g);
+    }
+  if (n["sliding"]) {
+    const std::string sliding = doc.as_string(n["sliding"], what + ".sliding");
+    if (sliding != "small" && sliding != "large")
+      throw InputError(fmt::format("{}: {}.sliding is '{}': small (each node on its twin's plane) or large (node to triangle)", doc.where(n["sliding"]), what, sliding));
+    c.small_sliding = sliding == "small";
+  }
   return c;
 }
 

@@ -89,11 +89,19 @@ struct CirculationSpec {
 // gives the slave side its own nodes there, except within tied_band of the interface's lower
 // border (where it meets the abdomen or the soft tissue: the diaphragm's insertion), which
 // stays joined; then the two sides meet through penalty contact (docs/breathing.md).
+// sliding: small (default) holds each split node on the plane of its twin on the other side,
+// both ways (the surfaces stay apposed, as the diaphragm on the rib cage in quiet breathing);
+// large searches the master faces for each slave node (node to triangle, unilateral: the
+// surfaces may part), for slips beyond an element.
 struct ContactSpec {
   std::string set;
   double penalty = 0.05;       // MPa / mm
-  double search_radius = 10;   // mm
+  double search_radius = 10;   // mm (large sliding)
   double tied_band = 10;       // mm
+  bool small_sliding = true;
+  // only the faces whose sliding (slave) side is of these material groups (empty: all), e.g.
+  // [endothoracic] on inner_thorax_surface: the lungs on the chest wall, not on the mediastinum
+  std::vector<std::string> sliding_groups;
 };
 
 struct Scenario {

@@ -210,6 +210,15 @@ void run(StageContext& ctx) {
       log::info("  heart volume {:+.2f} mL, heart pressure {:+.2f} mmHg{}", c.heart_volume_change_mL, c.heart_pressure_mmHg, flows);
       circulation_rows.emplace_back(r.time, c);
     }
+    nlohmann::json contacts = nlohmann::json::array();
+    for (std::size_t k = 0; k < pb.model().contacts.size(); ++k) {
+      const auto cs = pb.contact_state(s, static_cast<int>(k));
+      contacts.push_back({{"name", pb.model().contacts[k].name}, {"penetrating_nodes", cs.active}, {"max_penetration_mm", cs.max_penetration},
+                          {"max_slip_mm", cs.max_slip}, {"max_separation_mm", cs.max_separation}, {"force_on_master_N", {cs.force_on_master.x(), cs.force_on_master.y(), cs.force_on_master.z()}}});
+      log::info("  contact '{}': {} nodes through by up to {:.3g} mm{}, force {:.3g} N", pb.model().contacts[k].name, cs.active, cs.max_penetration,
+                cs.twins ? fmt::format(", {} held apart by up to {:.3g} mm, slid up to {:.3g} mm", cs.twins, cs.max_separation, cs.max_slip) : std::string(),
+                cs.force_on_master.norm());
+    }
     last_converged = s;
     if (pictures)
       if (const double umax = largest_nodal_displacement(s); umax > pictured_umax) pictured = s, pictured_time = r.time, pictured_umax = umax;
@@ -218,6 +227,7 @@ void run(StageContext& ctx) {
     nlohmann::json its = nlohmann::json::array();
     for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}, {"gmres_iterations", it.linear_iterations}});
     steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
+    if (!contacts.empty()) steps.back()["contacts"] = contacts;
     if (output) {
       const std::string name = fmt::format("step_{:04d}.vtu", r.step);
       write_step(built, pb, s, r.time, results / name);

@@ -114,3 +114,95 @@ TEST(Contact, ANodeOnBothSurfacesIsNoSlaveNode) {
   pb.assemble(s, StepTime(0.0), residual, nullptr);
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-12) << "no force on D at rest";
 }
+
+namespace {
+
+// Two blocks, 10 x 10 x 4 mm each, one on the other with matching meshes, their interface split:
+// the upper block's bottom nodes are copies, each a twin of the lower block's node below it
+// (ContactPair::twins, normal +z). Linear elastic, Poisson's ratio 0.
+struct TwinBlocks {
+  FeModel model;
+  test::StructuredMesh mesh;
+  std::vector<int> copy_of;  // per node of the mesh, its copy (-1: none)
+};
+
+TwinBlocks twin_blocks(double E, double penalty) {
+  TwinBlocks b;
+  b.mesh = test::structured_mesh(3, 3, 4, [](const Eigen::Vector3d& u) { return Eigen::Vector3d(10 * u.x(), 10 * u.y(), 8 * u.z()); });
+  std::vector<Eigen::Vector3d> points = b.mesh.points;
+  b.copy_of.assign(points.size(), -1);
+  for (int v : b.mesh.nodes_on(2, 0.5)) {
+    b.copy_of[static_cast<std::size_t>(v)] = static_cast<int>(points.size());
+    points.push_back(points[static_cast<std::size_t>(v)]);
+  }
+  std::vector<std::array<int, 4>> tets = b.mesh.tets;
+  std::vector<int> upper_tet(tets.size(), 0);
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    double z = 0;
+    for (int v : tets[e]) z += b.mesh.points[static_cast<std::size_t>(v)].z() / 4;
+    if (z > 4)
+      for (int& v : tets[e])
+        if (b.copy_of[static_cast<std::size_t>(v)] >= 0) v = b.copy_of[static_cast<std::size_t>(v)];
+  }
+  b.model = test::single_law_model(points, tets, test::linear_elastic_law(E, 0), "blocks");
+  ContactPair c;
+  c.name = "split";
+  for (const auto& f : b.mesh.faces_on(2, 0.5)) {
+    const Eigen::Vector3d n = (b.mesh.points[static_cast<std::size_t>(f[1])] - b.mesh.points[static_cast<std::size_t>(f[0])])
+                                  .cross(b.mesh.points[static_cast<std::size_t>(f[2])] - b.mesh.points[static_cast<std::size_t>(f[0])]);
+    if (n.z() > 0) {
+      c.master_faces.push_back(f);  // out of the lower block
+    } else {
+      std::array<int, 3> s = f;
+      for (int& v : s) v = b.copy_of[static_cast<std::size_t>(v)];
+      c.slave_faces.push_back(s);
+    }
+  }
+  for (int v : b.mesh.nodes_on(2, 0.5)) c.twins.push_back({b.copy_of[static_cast<std::size_t>(v)], v, Eigen::Vector3d::UnitZ()});
+  c.penalty = penalty;
+  b.model.contacts.push_back(c);
+  return b;
+}
+
+}  // namespace
+
+// Small sliding (twins): the upper block's top is lifted by delta and moved sideways by s, the
+// lower block's bottom held. Frictionless: the upper block translates sideways as a whole,
+// every twin slides the full s, and no sideways force is needed. Held apposed both ways: the
+// lift is carried in tension through the interface, the two blocks and the penalty in series,
+// sigma = delta / (h/E + h/E + 1/penalty), and the twins part by sigma / penalty. (Small delta:
+// the neo-Hookean law is linear to 1e-4 there.)
+TEST(Contact, SmallSlidingSlidesFreelyAndHoldsTheSurfacesApposed) {
+  const double E = 10, penalty = 2, h = 4, delta = 1e-3, slide = 0.5;
+  TwinBlocks b = twin_blocks(E, penalty);
+  b.model.supports.push_back(test::held("bottom", b.mesh.nodes_on(2, 0)));
+  b.model.supports.push_back(test::held("top", b.mesh.nodes_on(2, 1), Eigen::Vector3d(slide, 0, delta)));
+  const MechanicsProblem pb(b.model);
+  MechanicsState s = pb.initial_state();
+  const SolveRun run = test::solve_in_steps(pb, s, 2, 1e-12);
+  ASSERT_TRUE(run.completed) << run.failure;
+  const double sigma = delta / (2 * h / E + 1 / penalty), area = 100;
+  const Eigen::Vector3d reaction = pb.support_reaction(s, 1, "top");
+  const MechanicsProblem::ContactState cs = pb.contact_state(s, 0);
+  std::printf("small sliding: lift force %.6e N (sigma A %.6e), sideways %.2e N, twins parted by up to %.6e mm (sigma / penalty %.6e), slid up to %.6f mm\n",
+              reaction.z(), sigma * area, reaction.x(), cs.max_separation, sigma / penalty, cs.max_slip);
+  EXPECT_EQ(cs.twins, 16);
+  EXPECT_EQ(cs.active, 0) << "in tension nothing penetrates";
+  EXPECT_NEAR(reaction.z(), sigma * area, 2e-3 * sigma * area);  // the top support pulls up
+  EXPECT_NEAR(cs.max_separation, sigma / penalty, 2e-3 * sigma / penalty);
+  EXPECT_LT(std::abs(reaction.x()), 1e-6 * sigma * area) << "frictionless";
+  EXPECT_NEAR(cs.max_slip, slide, 1e-6);
+  for (int v : b.mesh.nodes_on(2, 0.5)) EXPECT_NEAR(s.u(3 * b.copy_of[static_cast<std::size_t>(v)]), slide, 1e-6) << "the upper block slid as a whole";
+}
+
+// The twins' forces and tangent: K v against central differences of the residual, at a
+// sheared, lifted and twisted state (the upper block's free nodes moved arbitrarily).
+TEST(Contact, SmallSlidingTangentMatchesFiniteDifferences) {
+  TwinBlocks b = twin_blocks(10, 2);
+  b.model.supports.push_back(test::held("bottom", b.mesh.nodes_on(2, 0)));
+  b.model.contacts[0].twins[3].normal = Eigen::Vector3d(0.3, -0.2, 1).normalized();  // a tilted plane too
+  const MechanicsProblem pb(b.model);
+  MechanicsState s = pb.initial_state();
+  for (Eigen::Index i = 0; i < s.u.size(); ++i) s.u(i) = 0.05 * std::sin(1.7 * static_cast<double>(i));
+  test::expect_tangent_matches_residual(pb, s, StepTime(1.0));
+}

@@ -54,25 +54,6 @@ SolveRun solve(const MechanicsProblem& pb, MechanicsState& s, int steps) { retur
 
 double max_abs_u(const MechanicsState& s) { return s.u.cwiseAbs().maxCoeff(); }
 
-// K v against central differences of the residual along three fixed directions v
-void expect_tangent_matches_residual(const MechanicsProblem& pb, const MechanicsState& s, const StepTime& when) {
-  Eigen::VectorXd R(pb.unknowns()), Rp(pb.unknowns()), Rm(pb.unknowns());
-  SparseMatrix K;
-  ASSERT_TRUE(pb.assemble(s, when, R, &K).valid);
-  for (int trial = 0; trial < 3; ++trial) {
-    Eigen::VectorXd v(pb.unknowns());
-    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = std::sin(3.1 * static_cast<double>(i) + trial);
-    const double h = 1e-6;
-    MechanicsState a = s, b = s;
-    pb.apply(a, v, h);
-    pb.apply(b, v, -h);
-    pb.assemble(a, when, Rp, nullptr);
-    pb.assemble(b, when, Rm, nullptr);
-    const Eigen::VectorXd fd = (Rp - Rm) / (2 * h), Kv = K * v;
-    EXPECT_LT((fd - Kv).cwiseAbs().maxCoeff(), 1e-6 * Kv.cwiseAbs().maxCoeff()) << "direction " << trial;
-  }
-}
-
 // Both ends clamped, fibres oblique, activated and pulled sideways by a follower load: a
 // non-homogeneous state that exercises every term of the tangent (matrix, active fibre,
 // pressure, follower load).
@@ -287,7 +268,7 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidual) {
   MechanicsState s = pb.initial_state();
   for (Eigen::Index i = 0; i < s.u.size(); ++i) s.u(i) = 0.3 * std::sin(1.7 * static_cast<double>(i));
   for (Eigen::Index i = 0; i < s.p.size(); ++i) s.p(i) = 0.01 * std::cos(0.9 * static_cast<double>(i));
-  expect_tangent_matches_residual(pb, s, StepTime(1));
+  test::expect_tangent_matches_residual(pb, s, StepTime(1));
 }
 
 // The same for the breathing couplings: a porous (biphasic) block half of whose elements are an
@@ -348,7 +329,7 @@ TEST(MechanicsVerification, AssembledTangentMatchesTheResidualWithPoresOutletAnd
   ASSERT_GT(pb.contact_state(s, 0).active, 2) << "some slave nodes must penetrate for the test to mean anything";
   EXPECT_GT(pb.pressure_nodes(), static_cast<int>(lower.points.size())) << "nodes shared by the two tissues carry two pressures";
   EXPECT_FALSE(pb.symmetric());
-  expect_tangent_matches_residual(pb, s, when);
+  test::expect_tangent_matches_residual(pb, s, when);
 }
 
 // Displacement control: the x = L face of an incompressible neo-Hookean block moved to a

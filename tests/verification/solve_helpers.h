@@ -1,10 +1,14 @@
 #pragma once
 // What the verification tests share around a solve: symmetry supports on the coordinate
-// planes and a run in equal steps of the load curve's time [0, 1].
-#include <cmath>
+// planes, a run in equal steps of the load curve's time [0, 1], a held support, and the
+// finite-difference check of an assembled tangent.
 #include <array>
+#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/solver/time_stepper.h"
@@ -53,6 +57,37 @@ inline mechanics::SolveRun solve_in_steps(const mechanics::MechanicsProblem& pb,
   NewtonSettings newton;
   newton.residual_tol = residual_tol;
   return run_time_steps(pb, s, *solver, time, newton, {});
+}
+
+// K v against central differences of the residual along three fixed directions v
+inline void expect_tangent_matches_residual(const mechanics::MechanicsProblem& pb, const mechanics::MechanicsState& s, const mechanics::StepTime& when) {
+  using namespace mechanics;
+  Eigen::VectorXd R(pb.unknowns()), Rp(pb.unknowns()), Rm(pb.unknowns());
+  SparseMatrix K;
+  ASSERT_TRUE(pb.assemble(s, when, R, &K).valid);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd v(pb.unknowns());
+    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = std::sin(3.1 * static_cast<double>(i) + trial);
+    const double h = 1e-6;
+    MechanicsState a = s, b = s;
+    pb.apply(a, v, h);
+    pb.apply(b, v, -h);
+    pb.assemble(a, when, Rp, nullptr);
+    pb.assemble(b, when, Rm, nullptr);
+    const Eigen::VectorXd fd = (Rp - Rm) / (2 * h), Kv = K * v;
+    EXPECT_LT((fd - Kv).cwiseAbs().maxCoeff(), 1e-6 * Kv.cwiseAbs().maxCoeff()) << "direction " << trial;
+  }
+}
+
+// A support holding `nodes` in every component (moved by `displacement` times `scale`, when given).
+inline mechanics::FixedSupport held(const std::string& name, std::vector<int> nodes, const Eigen::Vector3d& displacement = Eigen::Vector3d::Zero(),
+                                    const mechanics::Curve& scale = mechanics::Curve::ramp(0, 1, 0, 1)) {
+  mechanics::FixedSupport s;
+  s.name = name;
+  s.nodes = std::move(nodes);
+  s.displacement = displacement;
+  s.scale = scale;
+  return s;
 }
 
 }  // namespace pneuma::test

@@ -103,6 +103,17 @@ struct ContactPair {
   std::vector<std::array<int, 3>> master_faces;
   double penalty = 0;        // MPa / mm: contact pressure per mm of penetration
   double search_radius = 10; // mm
+  // Small sliding on a split interface (simulation/contact_split.h): each slave node is held,
+  // on both sides, on the plane through its master twin with the twin's reference normal n
+  // (the area-weighted mean of its master faces'): gap g = (x_s - x_m) . n, energy
+  // penalty A g^2 / 2, free along the plane. Exact for sliding on a surface that neither curves
+  // nor turns over the slip; the surfaces stay apposed. These slave nodes are then not in the
+  // node-to-triangle search.
+  struct Twin {
+    int slave = -1, master = -1;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, out of the master body
+  };
+  std::vector<Twin> twins;
 };
 
 struct FeModel {

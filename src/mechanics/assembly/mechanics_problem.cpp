@@ -200,9 +200,24 @@ MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
     // cannot separate, and pressing it on the master faces around it would only push the mesh
     std::set<int> master_nodes;
     for (const auto& t : c.master_faces) master_nodes.insert(t.begin(), t.end());
+    // small sliding: each twin's slave node on its master's plane, out of the search below
+    std::vector<TwinNode> twins;
+    std::set<int> twinned;
+    for (const auto& tw : c.twins) {
+      if (tw.slave < 0 || tw.master < 0 || static_cast<std::size_t>(tw.slave) >= n_nodes || static_cast<std::size_t>(tw.master) >= n_nodes)
+        throw Error(fmt::format("contact '{}': a twin node does not exist", c.name));
+      if (!(std::abs(tw.normal.norm() - 1) < 1e-9)) throw Error(fmt::format("contact '{}': a twin's normal is not a unit vector", c.name));
+      const auto a = area.find(tw.slave);
+      if (a == area.end()) throw Error(fmt::format("contact '{}': twin slave node {} is on no slave face", c.name, tw.slave));
+      twins.push_back({tw.slave, tw.master, tw.normal, a->second});
+      twinned.insert(tw.slave);
+      const std::array<int, 2> two = {tw.slave, tw.master};
+      link(two.data(), 2);
+    }
+    twins_.push_back(std::move(twins));
     std::vector<SlaveNode> nodes;
     for (const auto& [v, A] : area) {
-      if (master_nodes.count(v)) continue;
+      if (master_nodes.count(v) || twinned.count(v)) continue;
       SlaveNode sn{v, A, {}};
       const Eigen::Vector3d& X = model_.points[static_cast<std::size_t>(v)];
       for (std::size_t f = 0; f < c.master_faces.size(); ++f) {
@@ -382,6 +397,26 @@ int MechanicsProblem::closest_master(const ContactPair& c, const SlaveNode& sn, 
 void MechanicsProblem::assemble_contact(const MechanicsState& s, Eigen::VectorXd& R, SparseMatrix* K) const {
   for (std::size_t k = 0; k < model_.contacts.size(); ++k) {
     const ContactPair& c = model_.contacts[k];
+    // small sliding: energy k_eff g^2 / 2 with g = (x_s - x_m) . n, on both sides of the plane
+    for (const TwinNode& tw : twins_[k]) {
+      const double k_eff = c.penalty * tw.area;
+      const double g = (current(tw.slave, s) - current(tw.master, s)).dot(tw.normal);
+      const std::array<int, 2> nodes = {tw.slave, tw.master};
+      const double sign[2] = {1, -1};
+      for (int a = 0; a < 2; ++a)
+        for (int d = 0; d < 3; ++d)
+          if (const int row = u_free_[3 * static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]) + static_cast<std::size_t>(d)]; row >= 0)
+            R(row) += sign[a] * k_eff * g * tw.normal(d);
+      if (!K) continue;
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b)
+          for (int d = 0; d < 3; ++d)
+            for (int e = 0; e < 3; ++e) {
+              const int row = u_free_[3 * static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]) + static_cast<std::size_t>(d)];
+              const int col = u_free_[3 * static_cast<std::size_t>(nodes[static_cast<std::size_t>(b)]) + static_cast<std::size_t>(e)];
+              if (row >= 0 && col >= 0) add_entry(*K, row, col, sign[a] * sign[b] * k_eff * tw.normal(d) * tw.normal(e));
+            }
+    }
     for (const SlaveNode& sn : slaves_[k]) {
       NodeTriangleGap g;
       const int f = closest_master(c, sn, s, g);
@@ -411,6 +446,17 @@ void MechanicsProblem::assemble_contact(const MechanicsState& s, Eigen::VectorXd
 MechanicsProblem::ContactState MechanicsProblem::contact_state(const MechanicsState& s, int k) const {
   ContactState cs;
   const ContactPair& c = model_.contacts.at(static_cast<std::size_t>(k));
+  for (const TwinNode& tw : twins_[static_cast<std::size_t>(k)]) {
+    const Eigen::Vector3d d = current(tw.slave, s) - current(tw.master, s);
+    const double g = d.dot(tw.normal);
+    ++cs.twins;
+    cs.max_slip = std::max(cs.max_slip, (d - g * tw.normal).norm());
+    cs.max_separation = std::max(cs.max_separation, g);
+    if (g >= 0) continue;
+    ++cs.active;
+    cs.max_penetration = std::max(cs.max_penetration, -g);
+    cs.force_on_master += c.penalty * tw.area * g * tw.normal;
+  }
   for (const SlaveNode& sn : slaves_[static_cast<std::size_t>(k)]) {
     NodeTriangleGap g;
     if (closest_master(c, sn, s, g) < 0 || g.gap >= 0) continue;

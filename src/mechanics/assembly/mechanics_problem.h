@@ -92,9 +92,13 @@ class MechanicsProblem {
   // contact pair `index` at s: the active slave nodes, the largest penetration (mm, >= 0) and
   // the total normal force (N) the master surface carries
   struct ContactState {
-    int active = 0;
-    double max_penetration = 0;
+    int active = 0;                // slave nodes through the master surface (gap < 0)
+    double max_penetration = 0;    // mm
     Eigen::Vector3d force_on_master = Eigen::Vector3d::Zero();
+    // small sliding (twins) only: how far a node slid along its twin's plane, and moved off it
+    // the other way (the surfaces held apposed), mm
+    int twins = 0;
+    double max_slip = 0, max_separation = 0;
   };
   ContactState contact_state(const MechanicsState& s, int index) const;
 
@@ -114,6 +118,11 @@ class MechanicsProblem {
     int node;
     double area;                  // its share of the slave surface, mm^2
     std::vector<int> candidates;  // master faces within the search radius at rest
+  };
+  struct TwinNode {  // small sliding (ContactPair::Twin) with the slave node's area
+    int slave, master;
+    Eigen::Vector3d normal;
+    double area;
   };
   // the master face a slave node is over now (-1: none) and its gap, with the gradient
   int closest_master(const ContactPair& c, const SlaveNode& sn, const MechanicsState& s, NodeTriangleGap& gap) const;
@@ -141,6 +150,7 @@ class MechanicsProblem {
   // per outlet, per node: the pressure unknown and, for ideal outlets, the value positions of its row in K
   std::vector<std::vector<int>> outlet_rows_, outlet_p_;
   std::vector<std::vector<SlaveNode>> slaves_;  // per contact pair
+  std::vector<std::vector<TwinNode>> twins_;    // per contact pair
   std::vector<std::vector<std::vector<int>>> outlet_row_entries_;
   std::vector<int> circuit_of_outlet_;  // per outlet: its index in state.circuit, -1 without a Windkessel
   std::vector<int> circuit_free_;       // per circuit: its unknown

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "anatomy/label_schema.h"
+#include "core/error.h"
 #include "io/yaml_reader.h"
 #include "mechanics/assembly/mechanics_problem.h"
 #include "simulation/model_builder.h"
@@ -136,4 +137,22 @@ TEST(ContactSplit, TheSplitLayerSlides) {
   std::printf("far end of the layer moved %.4f mm sliding, %.4f mm joined (pushed 0.2 mm)\n", sliding, tied);
   EXPECT_GT(sliding, 5 * std::abs(tied));
   EXPECT_GT(sliding, 0.02);
+}
+
+// sliding_groups keeps the faces whose sliding side is of those material groups: the costal
+// diaphragm's here; none for bone (the rib is the master side), which is refused by name.
+TEST(ContactSplit, SlidingGroupsChooseTheFaces) {
+  const Layers l = layers();
+  auto build = [&](const std::string& groups) {
+    std::string text = kScenario;
+    text.replace(text.find("tied_band: 6}"), 13, "tied_band: 6, sliding_groups: " + groups + "}");
+    return simulation::build_model(l.mesh, {}, l.landmarks, simulation::read_scenario(YamlDocument::load_string(text, "scenario.yaml")), "landmarks.json");
+  };
+  EXPECT_EQ(build("[diaphragm_muscle]").fe.contacts.at(0).slave_faces.size(), 12u);
+  try {
+    build("[bone]");
+    ADD_FAILURE() << "a contact without faces was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("with the sliding side of bone"), std::string::npos) << e.what();
+  }
 }

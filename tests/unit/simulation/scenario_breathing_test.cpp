@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "io/yaml_reader.h"
@@ -89,5 +90,32 @@ TEST(ScenarioBreathing, ReuseFactorsIsAutoTrueOrFalse) {
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("scenario.yaml:9"), std::string::npos) << e.what();
     }
+  }
+}
+
+// contacts: small sliding unless `sliding: large`, anything else refused with its line; the
+// sliding side's material groups named by the schema's names.
+TEST(ScenarioBreathing, ContactSlidingIsSmallOrLarge) {
+  auto read = [](const std::string& contact) {
+    return simulation::read_scenario(YamlDocument::load_string(std::string(kText) + "contacts:\n  - " + contact + "\n", "scenario.yaml"));
+  };
+  const auto small = read("{set: contact, tied_band: 3}");
+  ASSERT_EQ(small.contacts.size(), 1u);
+  EXPECT_TRUE(small.contacts[0].small_sliding);
+  EXPECT_DOUBLE_EQ(small.contacts[0].tied_band, 3);
+  EXPECT_FALSE(read("{set: contact, sliding: large}").contacts[0].small_sliding);
+  EXPECT_EQ(read("{set: inner_thorax_surface, sliding_groups: [endothoracic]}").contacts[0].sliding_groups, std::vector<std::string>{"endothoracic"});
+  try {
+    read("{set: inner_thorax_surface, sliding_groups: [ribcage]}");
+    ADD_FAILURE() << "accepted an unknown material group";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown material group 'ribcage'"), std::string::npos) << e.what();
+  }
+  try {
+    read("{set: contact, sliding: medium}");
+    ADD_FAILURE() << "accepted sliding: medium";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario.yaml:10"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("small"), std::string::npos) << e.what();
   }
 }
