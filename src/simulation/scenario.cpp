@@ -109,7 +109,7 @@ MaterialSpec read_material(const YamlDocument& doc, const YAML::Node& key, const
   m.group = doc.as_string(key, "material group");
   const std::vector<std::string>& groups = material_groups();
   if (std::find(groups.begin(), groups.end(), m.group) == groups.end())
-    doc.fail(key, "unknown material group '" + m.group + "' (bone, cartilage, tendon, intercostal_muscle, diaphragm_muscle, lung, pleura, heart, abdomen, soft_tissue, mediastinum, endothoracic)");
+    doc.fail(key, fmt::format("unknown material group '{}' ({})", m.group, fmt::join(groups, ", ")));
   const std::string what = "materials." + m.group;
   doc.require_map(n, what);
   const std::string law = doc.as_string(doc.required(n, "law", what), what + ".law");
@@ -342,7 +342,7 @@ ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size
   if (n["sliding"]) {
     const std::string sliding = doc.as_string(n["sliding"], what + ".sliding");
     if (sliding != "small" && sliding != "large")
-      throw InputError(fmt::format("{}: {}.sliding is '{}': small (each node on its twin's plane) or large (node to triangle)", doc.where(n["sliding"]), what, sliding));
+      doc.fail(n["sliding"], fmt::format("{}.sliding is '{}': small (each node on its twin's plane) or large (node to triangle)", what, sliding));
     c.small_sliding = sliding == "small";
   }
   return c;

@@ -216,7 +216,7 @@ void run(StageContext& ctx) {
       contacts.push_back({{"name", pb.model().contacts[k].name}, {"penetrating_nodes", cs.active}, {"max_penetration_mm", cs.max_penetration},
                           {"max_slip_mm", cs.max_slip}, {"max_separation_mm", cs.max_separation}, {"force_on_master_N", {cs.force_on_master.x(), cs.force_on_master.y(), cs.force_on_master.z()}}});
       log::info("  contact '{}': {} nodes through by up to {:.3g} mm{}, force {:.3g} N", pb.model().contacts[k].name, cs.active, cs.max_penetration,
-                cs.twins ? fmt::format(", {} held apart by up to {:.3g} mm, slid up to {:.3g} mm", cs.twins, cs.max_separation, cs.max_slip) : std::string(),
+                cs.twins ? fmt::format("; {} twins parted by up to {:.3g} mm, slid up to {:.3g} mm", cs.twins, cs.max_separation, cs.max_slip) : std::string(),
                 cs.force_on_master.norm());
     }
     last_converged = s;

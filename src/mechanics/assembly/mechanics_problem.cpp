@@ -397,25 +397,25 @@ int MechanicsProblem::closest_master(const ContactPair& c, const SlaveNode& sn, 
 void MechanicsProblem::assemble_contact(const MechanicsState& s, Eigen::VectorXd& R, SparseMatrix* K) const {
   for (std::size_t k = 0; k < model_.contacts.size(); ++k) {
     const ContactPair& c = model_.contacts[k];
-    // small sliding: energy k_eff g^2 / 2 with g = (x_s - x_m) . n, on both sides of the plane
+    // small sliding: energy k_eff g^2 / 2 with g = (x_s - x_m) . n, on both sides of the plane;
+    // dg/d(x_s, x_m) = (n, -n) is constant, so the tangent is k_eff dg dg^T
     for (const TwinNode& tw : twins_[k]) {
       const double k_eff = c.penalty * tw.area;
       const double g = (current(tw.slave, s) - current(tw.master, s)).dot(tw.normal);
-      const std::array<int, 2> nodes = {tw.slave, tw.master};
-      const double sign[2] = {1, -1};
-      for (int a = 0; a < 2; ++a)
-        for (int d = 0; d < 3; ++d)
-          if (const int row = u_free_[3 * static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]) + static_cast<std::size_t>(d)]; row >= 0)
-            R(row) += sign[a] * k_eff * g * tw.normal(d);
+      std::array<int, 6> dofs;
+      Eigen::Matrix<double, 6, 1> dg;
+      dg << tw.normal, -tw.normal;
+      for (int d = 0; d < 3; ++d) {
+        dofs[static_cast<std::size_t>(d)] = u_free_[3 * static_cast<std::size_t>(tw.slave) + static_cast<std::size_t>(d)];
+        dofs[static_cast<std::size_t>(3 + d)] = u_free_[3 * static_cast<std::size_t>(tw.master) + static_cast<std::size_t>(d)];
+      }
+      for (int i = 0; i < 6; ++i)
+        if (dofs[static_cast<std::size_t>(i)] >= 0) R(dofs[static_cast<std::size_t>(i)]) += k_eff * g * dg(i);
       if (!K) continue;
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int d = 0; d < 3; ++d)
-            for (int e = 0; e < 3; ++e) {
-              const int row = u_free_[3 * static_cast<std::size_t>(nodes[static_cast<std::size_t>(a)]) + static_cast<std::size_t>(d)];
-              const int col = u_free_[3 * static_cast<std::size_t>(nodes[static_cast<std::size_t>(b)]) + static_cast<std::size_t>(e)];
-              if (row >= 0 && col >= 0) add_entry(*K, row, col, sign[a] * sign[b] * k_eff * tw.normal(d) * tw.normal(e));
-            }
+      for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i)
+          if (dofs[static_cast<std::size_t>(i)] >= 0 && dofs[static_cast<std::size_t>(j)] >= 0)
+            add_entry(*K, dofs[static_cast<std::size_t>(i)], dofs[static_cast<std::size_t>(j)], k_eff * dg(i) * dg(j));
     }
     for (const SlaveNode& sn : slaves_[k]) {
       NodeTriangleGap g;
