@@ -87,17 +87,18 @@ int main(int argc, char** argv) {
     std::cerr << fmt::format("assembly: tangent and residual {:.3f} s, residual alone {:.3f} s\n", out["assembly_tangent_s"].get<double>(),
                              out["assembly_residual_only_s"].get<double>());
 
-    // 0. the stage's UMFPACK settings with the C library's allocator (4 KiB pages): before the
-    // stage's solver is made, which gives SuiteSparse its huge-page allocator for what follows
+    // 0. the stage's UMFPACK settings with the C library's allocator (4 KiB pages, every block
+    // freed to the system): before the stage's solver is made, which gives SuiteSparse the
+    // stage's allocator (suitesparse_allocator.h: large blocks kept for reuse, in huge pages)
     if (!(pb.symmetric() && !pb.has_pressure())) {
       Eigen::UmfPackLU<Sparse> small_pages;
       set_stage_umfpack_control(small_pages.umfpackControl().data());
       small_pages.analyzePattern(K);
       const auto t_small = timed(repeats, [&] { small_pages.factorize(K); return small_pages.info() == Eigen::Success; });
-      out["stage_umfpack_without_huge_pages_s"] = median(t_small);
+      out["stage_umfpack_with_the_c_allocator_s"] = median(t_small);
     }
 
-    // 1. what the solve stage does (from here on SuiteSparse allocates in huge pages)
+    // 1. what the solve stage does (from here on SuiteSparse uses the stage's allocator)
     auto stage = make_linear_solver(sc.linear, pb.symmetric() && !pb.has_pressure());
     stage->factorise(K);  // symbolic analysis once, as in a solve
     const auto t_stage = timed(repeats, [&] { return stage->factorise(K); });

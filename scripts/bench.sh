@@ -11,9 +11,10 @@ bin="$build/bin"
 results="$build/bench-results"
 data="$build/bench-data"
 mkdir -p "$results" "$data"
-# The cached inputs (labels, meshes, models) belong to the stage versions that made them: a new
-# version of any stage starts the cache afresh, so a benchmark never runs on stale inputs.
-versions="$("$bin/pneuma" stages | awk '{print $1, $3}')"
+# The cached inputs (labels, meshes, models, phantoms) belong to the versions of the stages that
+# made them: a new version of one of those starts the cache afresh, so a benchmark never runs on
+# stale inputs (a new solve or measure stage does not: the benchmarks rerun those anyway).
+versions="$("$bin/pneuma" stages | awk '$1 ~ /^pneuma-(labels|mesh|fibres|phantom)$/ {print $1, $3}')"
 if [ "$(cat "$data/stage_versions.txt" 2>/dev/null)" != "$versions" ]; then
   rm -rf "${data:?}"/*
   printf '%s\n' "$versions" > "$data/stage_versions.txt"

@@ -88,8 +88,8 @@ pneuma_test(test_verification
 target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mechanics
   SOURCES unit/mechanics/materials_test.cpp unit/mechanics/tissue_element_test.cpp unit/mechanics/contact_gap_test.cpp
-    unit/mechanics/krylov_reuse_solver_test.cpp unit/mechanics/newton_forcing_test.cpp
-  LIBS pneuma_mechanics)
+    unit/mechanics/krylov_reuse_solver_test.cpp unit/mechanics/newton_forcing_test.cpp unit/mechanics/suitesparse_allocator_test.cpp
+  LIBS pneuma_mechanics pneuma_suitesparse)
 target_include_directories(test_mechanics PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pneuma_test(test_mesh_stage
   SOURCES pipeline/mesh_stage_test.cpp pipeline/mesh_phantom_test.cpp

@@ -468,3 +468,51 @@ TEST(MechanicsVerification, HeldStepsAfterTheLoadConvergeAtTheForcesRounding) {
     }
   }
 }
+
+// The predictor's ratio (time_stepper.h): the projection of this step's drive on the last one's.
+TEST(MechanicsVerification, PredictorRatioFollowsTheLoad) {
+  const Eigen::VectorXd ramp = Eigen::VectorXd::LinSpaced(6, 1, 2);
+  const double scale = ramp.norm();
+  EXPECT_DOUBLE_EQ(predictor_ratio(ramp, ramp, 0.5, scale), 1.0);          // a steady ramp
+  EXPECT_DOUBLE_EQ(predictor_ratio(-ramp, ramp, 1.0, scale), -1.0);        // the load turns back
+  EXPECT_DOUBLE_EQ(predictor_ratio(0.5 * ramp, ramp, 1.0, scale), 0.5);    // half the increment
+  EXPECT_DOUBLE_EQ(predictor_ratio(7 * ramp, ramp, 1.0, scale), 2.0);      // clamped
+  EXPECT_DOUBLE_EQ(predictor_ratio(1e-5 * ramp, ramp, 0.7, scale), 0.7);   // the load stopped: the time drives
+  EXPECT_DOUBLE_EQ(predictor_ratio(ramp, 1e-5 * ramp, 0.7, scale), 0.7);   // ... or started again
+  EXPECT_DOUBLE_EQ(predictor_ratio(ramp, Eigen::VectorXd(), 0.7, scale), 0.7);  // no last step
+}
+
+// A hyperelastic block pulled up and back (a traction 0 -> 1 -> 0 over [0, 2] in steps of
+// 0.25). At the turn the drive reverses, the predictor undoes the last step, and for an
+// elastic body the state at t = 0.75 is the answer at t = 1.25 (the same load): the first step
+// after the turn starts at its solution and converges in one iteration. Extrapolated by the
+// ratio of the steps, as before, it would start on further stretch.
+TEST(MechanicsVerification, ThePredictorUndoesTheLastStepWhereTheLoadTurnsBack) {
+  const auto mesh = test::box_mesh(3, Eigen::Vector3d(10, 10, 10));
+  ElementLaw law;
+  law.neo_hookean = {5.18, 10.05};  // tendon
+  FeModel m = block_model(mesh, law);
+  m.tractions.push_back({"pull", mesh.faces_on(0, 1), Eigen::Vector3d(2.0, 0.3, 0), Curve({{0, 0}, {1, 1}, {2, 0}}, "up and back")});
+  MechanicsProblem pb(std::move(m));
+  TimeSettings time;
+  time.end_time = 2;
+  time.initial_step = 0.25;
+  time.max_step = 0.25;
+  time.output_times = {0.75, 1.25};
+  std::vector<MechanicsState> at;  // the states at 0.75 and 1.25
+  StepCallbacks cb;
+  cb.converged = [&](const StepRecord& rec, const MechanicsState& st, bool) {
+    if (std::abs(rec.time - 0.75) < 1e-9 || std::abs(rec.time - 1.25) < 1e-9) at.push_back(st);
+  };
+  MechanicsState s = pb.initial_state();
+  auto solver = make_linear_solver(LinearSolverKind::Umfpack, false);
+  const SolveRun run = run_time_steps(pb, s, *solver, time, NewtonSettings{}, cb);
+  ASSERT_TRUE(run.completed) << run.failure;
+  ASSERT_EQ(run.steps.size(), 8u);
+  ASSERT_EQ(at.size(), 2u);
+  EXPECT_GT(at[0].u.cwiseAbs().maxCoeff(), 1.0) << "a large stretch";
+  EXPECT_EQ(run.steps[4].iterations, 1) << "the step to t = 1.25 starts at its answer";
+  EXPECT_LT(run.steps[3].iterations, run.steps[2].iterations + 1) << "the turn itself (t = 1) is an ordinary step";
+  EXPECT_LE((at[1].u - at[0].u).norm(), 1e-9 * at[0].u.norm());
+  EXPECT_LT(s.u.cwiseAbs().maxCoeff(), 1e-9) << "back at rest";
+}

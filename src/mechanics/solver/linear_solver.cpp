@@ -7,7 +7,7 @@
 #include <Eigen/UmfPackSupport>
 
 #include "core/error.h"
-#include "mechanics/solver/huge_page_allocator.h"
+#include "mechanics/solver/suitesparse_allocator.h"
 
 namespace pneuma::mechanics {
 
@@ -135,7 +135,7 @@ void set_stage_umfpack_control(double* control) {
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind, bool spd) {
-  use_huge_pages_for_suitesparse();
+  install_suitesparse_allocator();
   if (kind == LinearSolverKind::Automatic) kind = spd ? LinearSolverKind::Cholmod : LinearSolverKind::Umfpack;
   if (kind == LinearSolverKind::Cholmod) return std::make_unique<SuiteSparseSolver<Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower>>>("cholmod");
   if (kind == LinearSolverKind::Umfpack64) return std::make_unique<SuiteSparseSolver<Eigen::UmfPackLU<SparseLong>>>("umfpack (64-bit indices)");

@@ -7,6 +7,30 @@
 
 namespace pneuma::mechanics {
 
+namespace {
+
+// The force residual (displacement rows) at state s, the supports moved to time t: what the
+// loads, activation and prescribed displacements ask of a step of length h from s, with the
+// flow the step brings.
+Eigen::VectorXd step_drive(const MechanicsProblem& pb, const MechanicsState& s, double t, double h) {
+  MechanicsState x = s;
+  pb.impose_supports(x, t);
+  Eigen::VectorXd R(pb.unknowns());
+  pb.assemble(x, StepTime(t, h, &s), R, nullptr);
+  for (Eigen::Index i = 0; i < R.size(); ++i)
+    if (!pb.is_displacement()[static_cast<std::size_t>(i)]) R(i) = 0;
+  return R;
+}
+
+}  // namespace
+
+double predictor_ratio(const Eigen::VectorXd& drive, const Eigen::VectorXd& previous, double time_ratio, double scale) {
+  const double floor = 1e-3 * scale;
+  if (previous.size() != drive.size() || !(previous.norm() > floor) || !(drive.norm() > floor)) return time_ratio;
+  const double k = drive.dot(previous) / previous.squaredNorm();
+  return std::isfinite(k) ? std::clamp(k, -2.0, 2.0) : time_ratio;
+}
+
 SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, LinearSolver& solver, const TimeSettings& cfg,
                         const NewtonSettings& newton, const StepCallbacks& cb) {
   SolveRun run;
@@ -22,6 +46,8 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
   // the last two converged states, for the predictor
   MechanicsState previous;
   double previous_h = 0;
+  Eigen::VectorXd previous_drive;  // the last converged step's drive (step_drive)
+  double drive_scale = 0;          // the largest drive so far, N
   double force_scale = 0;  // the largest first force residual of a step so far, N
   bool plain_retry = false;
   while (next_stop < stops.size()) {
@@ -33,8 +59,12 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
     // smooth), so Newton starts near the answer; if that start fails, the same step is tried
     // again from the converged state before any cut-back.
     const bool extrapolated = cfg.extrapolate && previous_h > 0 && !plain_retry;
+    // what drives this step: the force residual the step's new time brings at the converged
+    // state (loads, activation, prescribed motion, flow), against the last step's
+    Eigen::VectorXd drive;
+    if (cfg.extrapolate) drive = step_drive(pb, state, t + h, h);
     if (extrapolated) {
-      const double k = h / previous_h;
+      const double k = predictor_ratio(drive, previous_drive, h / previous_h, drive_scale);
       trial.u += k * (state.u - previous.u);
       trial.p += k * (state.p - previous.p);
       if (trial.circuit.size() == previous.circuit.size()) trial.circuit += k * (state.circuit - previous.circuit);
@@ -68,6 +98,10 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
     }
     previous = std::move(state);
     previous_h = h;
+    if (cfg.extrapolate) {
+      drive_scale = std::max(drive_scale, drive.norm());
+      previous_drive = std::move(drive);
+    }
     state = std::move(trial);
     t = hits_stop ? target : t + h;
     StepRecord rec{++step, t, h, static_cast<int>(nr.iterations.size()), cutbacks, nr.iterations};
