@@ -19,9 +19,11 @@ namespace {
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 constexpr std::size_t kLarge = std::size_t{4} << 20;  // smaller blocks: plain malloc
 
+constexpr std::uintptr_t round_up_to_huge_page(std::uintptr_t n) { return (n + kHugePage - 1) & ~(kHugePage - 1); }
+
 // Asks for huge pages on the whole 2 MiB pages inside [p, p + n).
 void advise_huge_pages(void* p, std::size_t n) {
-  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto begin = round_up_to_huge_page(reinterpret_cast<std::uintptr_t>(p));
   const auto end = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(kHugePage - 1);
   if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
@@ -77,7 +79,7 @@ namespace large_blocks {
 void* allocate(std::size_t n) {
   if (n < kLarge) return std::malloc(n);
   Registry& r = registry();
-  const std::size_t rounded = (n + kHugePage - 1) & ~(kHugePage - 1);
+  const std::size_t rounded = round_up_to_huge_page(n);
   std::lock_guard<std::mutex> lock(r.mutex);
   if (void* p = take_kept(r, rounded)) return p;
   void* p = std::aligned_alloc(kHugePage, rounded);

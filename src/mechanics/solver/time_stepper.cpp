@@ -46,7 +46,7 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
   // the last two converged states, for the predictor
   MechanicsState previous;
   double previous_h = 0;
-  Eigen::VectorXd previous_drive;  // the last converged step's drive (step_drive)
+  Eigen::VectorXd drive, previous_drive;  // this step's and the last converged step's drive (step_drive)
   double drive_scale = 0;          // the largest drive so far, N
   double force_scale = 0;  // the largest first force residual of a step so far, N
   bool plain_retry = false;
@@ -60,9 +60,9 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
     // again from the converged state before any cut-back.
     const bool extrapolated = cfg.extrapolate && previous_h > 0 && !plain_retry;
     // what drives this step: the force residual the step's new time brings at the converged
-    // state (loads, activation, prescribed motion, flow), against the last step's
-    Eigen::VectorXd drive;
-    if (cfg.extrapolate) drive = step_drive(pb, state, t + h, h);
+    // state (loads, activation, prescribed motion, flow), against the last step's; a plain
+    // retry is the same step from the same state, so it keeps the drive of its first try
+    if (cfg.extrapolate && !plain_retry) drive = step_drive(pb, state, t + h, h);
     if (extrapolated) {
       const double k = predictor_ratio(drive, previous_drive, h / previous_h, drive_scale);
       trial.u += k * (state.u - previous.u);
@@ -100,7 +100,7 @@ SolveRun run_time_steps(const MechanicsProblem& pb, MechanicsState& state, Linea
     previous_h = h;
     if (cfg.extrapolate) {
       drive_scale = std::max(drive_scale, drive.norm());
-      previous_drive = std::move(drive);
+      previous_drive.swap(drive);
     }
     state = std::move(trial);
     t = hits_stop ? target : t + h;
