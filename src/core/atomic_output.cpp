@@ -1,11 +1,13 @@
 #include "core/atomic_output.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "core/error.h"
 
@@ -34,17 +36,47 @@ void fsync_tree(const fs::path& dir) {
     if (entry.is_regular_file()) fsync_path(entry.path());
 }
 
+// Whether process `pid` still runs. A killed process whose parent died too stays a zombie until
+// init reaps it, and init may be slow to (some container inits never are); kill(pid, 0) still
+// succeeds on a zombie, so its state in /proc decides.
+bool process_is_running(long pid) {
+  if (pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) != 0) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+  const std::size_t paren = line.rfind(')');    // the command name may hold spaces and ')'
+  if (paren == std::string::npos || paren + 2 >= line.size()) return true;
+  const char state = line[paren + 2];
+  return state != 'Z' && state != 'X';
+}
+
 }  // namespace
 
 std::optional<long> temp_owner_pid(const std::string& name, const std::string& final_name) {
-  const std::string prefix = temp_prefix();
-  const std::string suffix = "." + final_name;
-  if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
-      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+  for (const char* prefix_text : {temp_prefix(), ".old-"}) {
+    const std::string prefix = prefix_text;
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::size_t dot = name.find('.', prefix.size());
+    if (dot == std::string::npos || dot == prefix.size()) return std::nullopt;
+    const std::string digits = name.substr(prefix.size(), dot - prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 18) return std::nullopt;
+    const std::string rest = name.substr(dot + 1);
+    if (rest.rfind(final_name, 0) == 0 || temp_owner_pid(rest, final_name)) return std::stol(digits);
     return std::nullopt;
-  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-  return std::stol(digits);
+  }
+  return std::nullopt;
+}
+
+void remove_stale_temporaries(const fs::path& final_path) {
+  std::error_code ec;
+  const fs::path dir = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const auto pid = temp_owner_pid(entry.path().filename().string(), final_path.filename().string());
+    if (pid && (*pid == ::getpid() || !process_is_running(*pid))) stale.push_back(entry.path());
+  }
+  for (const auto& p : stale) fs::remove_all(p, ec);
 }
 
 AtomicOutput::AtomicOutput(fs::path final_path, Kind kind)

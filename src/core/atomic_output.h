@@ -33,10 +33,17 @@ class AtomicOutput {
   bool active_ = true;
 };
 
-// Temporary names are ".tmp-<pid>.<final name>".
+// Temporary names are ".tmp-<pid>.<final name>"; a directory output's previous tree is set
+// aside as ".old-<pid>.<final name>" while the new one is renamed into place.
 inline const char* temp_prefix() { return ".tmp-"; }
-// The pid in a temporary's name when `name` is a temporary of `final_name`.
+// The pid in `name` when it is a temporary or set-aside copy of `final_name` or of a file named
+// after it (its ".meta.json" sidecar). Nested names count: a stage that writes atomically into
+// its own temporary makes ".tmp-<pid>..tmp-<pid>.<final name>".
 std::optional<long> temp_owner_pid(const std::string& name, const std::string& final_name);
+
+// Removes, beside `final_path`, the temporaries of `final_path` left by processes that are gone
+// (killed runs, zombies not yet reaped included), and any made by a process with this one's pid.
+void remove_stale_temporaries(const std::filesystem::path& final_path);
 
 // Writes text to a file atomically (temporary + fsync + rename).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);

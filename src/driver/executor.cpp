@@ -137,6 +137,7 @@ std::vector<std::string> stage_argv(const Job& job, const fs::path& exe, const f
 pid_t spawn_job(const Job& job, const fs::path& stage_dir, const fs::path& base) {
   fs::create_directories(job.log_file.parent_path());
   for (const auto& o : job.outputs) fs::create_directories(o.path.parent_path());
+  remove_stale_temporaries(job.params_file);  // a driver killed while writing it
   write_file_atomic(job.params_file, job.params.dump(2) + "\n");
 
   const std::vector<std::string> args = stage_argv(job, stage_dir / job.stage->executable(), base);

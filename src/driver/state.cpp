@@ -84,6 +84,7 @@ FileRecord make_file_record(const std::string& port, const fs::path& path, const
 CaseState CaseState::load(const fs::path& case_dir) {
   CaseState s;
   s.file_ = case_dir / kStateFile;
+  remove_stale_temporaries(s.file_);  // a driver killed while saving
   std::error_code ec;
   if (!fs::exists(s.file_, ec)) return s;
   try {

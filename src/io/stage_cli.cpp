@@ -1,8 +1,5 @@
 #include "io/stage_cli.h"
 
-#include <signal.h>
-#include <sys/types.h>
-
 #include <cerrno>
 #include <iostream>
 #include <memory>
@@ -96,18 +93,6 @@ std::string help_footer(const StageSpec& spec) {
   return text;
 }
 
-// Temporary outputs of runs that were killed (their process is gone) are removed.
-void remove_stale_temporaries(const fs::path& final_path) {
-  std::error_code ec;
-  const fs::path dir = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
-  if (!fs::is_directory(dir, ec)) return;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const auto pid = temp_owner_pid(entry.path().filename().string(), final_path.filename().string());
-    if (!pid) continue;
-    if (*pid == ::getpid() || ::kill(static_cast<pid_t>(*pid), 0) != 0) fs::remove_all(entry.path(), ec);
-  }
-}
-
 }  // namespace
 
 int run_stage(const StageSpec& spec, int argc, char** argv, const StageBody& body) {
@@ -174,6 +159,9 @@ int run_stage(const StageSpec& spec, int argc, char** argv, const StageBody& bod
         input_hashes[fs::path(p).string()] = sha256_path(p);
       }
     }
+    // Leftovers of killed runs go first, all of them before this run makes its own temporaries.
+    for (const auto& [port, path] : out_args)
+      if (!path.empty()) remove_stale_temporaries(path);
     for (const auto& [port, path] : out_args) {
       if (path.empty()) continue;
       const PortSpec* ps = spec.find_output(port);
@@ -181,7 +169,6 @@ int run_stage(const StageSpec& spec, int argc, char** argv, const StageBody& bod
         for (const auto& ip : in_paths)
           if (fs::absolute(ip).lexically_normal() == fs::absolute(path).lexically_normal())
             throw UsageError(fmt::format("output --{} {} would overwrite input --{}", port, path, in_port));
-      remove_stale_temporaries(path);
       pending.emplace_back(path, ps->kind == PortSpec::Kind::Directory ? AtomicOutput::Kind::Directory
                                                                        : AtomicOutput::Kind::File);
       ctx.outputs_temp_[port] = pending.back().temp_path();
