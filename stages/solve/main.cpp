@@ -226,7 +226,9 @@ void run(StageContext& ctx) {
     probe_row(r.time, r.step, s, b, c);
     nlohmann::json its = nlohmann::json::array();
     for (const auto& it : r.newton) its.push_back({{"residual_u_N", it.residual_u}, {"residual_p_mm3", it.residual_p}, {"increment_mm", it.increment}, {"energy", it.energy}, {"line_search_step", it.step}, {"fresh_tangent", it.fresh_tangent}, {"gmres_iterations", it.linear_iterations}});
-    steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"iterations", its}});
+    // wall_s: the stage's elapsed time when the step had converged (where a long run spends it)
+    steps.push_back({{"step", r.step}, {"time_s", r.time}, {"dt_s", r.dt}, {"cutbacks", r.cutbacks}, {"wall_s", std::chrono::duration<double>(Clock::now() - t_start).count()},
+                     {"iterations", its}});
     if (!contacts.empty()) steps.back()["contacts"] = contacts;
     if (output) {
       const std::string name = fmt::format("step_{:04d}.vtu", r.step);

@@ -123,6 +123,14 @@ TEST(SolveStage, RunsAScenarioAndWritesItsOutputs) {
   EXPECT_TRUE(log["completed"].get<bool>());
   EXPECT_GT(log["time_split_s"]["factorisation"].get<double>(), 0);
   EXPECT_EQ(log["linear_solver"], "umfpack");
+  // each step's wall time: increasing, and within the run's total
+  double wall = 0;
+  for (const auto& step : log["steps"]) {
+    EXPECT_GE(step["wall_s"].get<double>(), wall) << step.dump();
+    wall = step["wall_s"].get<double>();
+  }
+  EXPECT_GT(wall, 0);
+  EXPECT_LE(wall, log["time_split_s"]["total"].get<double>());
   const auto vtu = io::read_mesh_vtu(last_step(out / "results"));
   EXPECT_EQ(vtu.tets.size(), 16u * 6u);
   EXPECT_EQ(test::read_text(out / "probes.csv").find("nan"), std::string::npos);
