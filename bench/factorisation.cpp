@@ -2,7 +2,8 @@
 // uses (UMFPACK through the LinearSolver interface: METIS, symmetric strategy), UMFPACK with
 // its defaults, CHOLMOD alone on the same matrix (simplicial LDL', the matrix being symmetric
 // indefinite), and CHOLMOD's supernodal Cholesky of the displacement block alone (SPD; not the
-// same system: the passive block, the lower bound of what a Cholesky-based route could cost).
+// same system: the passive block, the lower bound of what a Cholesky-based route could cost),
+// the stage's, the other orderings' and that Cholesky's with the time of one solve on their factors.
 //
 // usage: bench_factorisation --model model.vtu --landmarks landmarks.json --scenario S.yaml
 //        [--repeats 3] [--json out.json]
@@ -21,6 +22,7 @@
 #include "mechanics/assembly/mechanics_problem.h"
 #include "mechanics/solver/linear_solver.h"
 #include "simulation/solve_case.h"
+#include "solve_case_args.h"
 
 using namespace pneuma;
 using namespace pneuma::mechanics;
@@ -48,26 +50,12 @@ std::vector<double> timed(int repeats, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model, landmarks, scenario, json_out;
-  int repeats = 3;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--model") model = v;
-    else if (k == "--landmarks") landmarks = v;
-    else if (k == "--scenario") scenario = v;
-    else if (k == "--repeats") repeats = std::stoi(v);
-    else if (k == "--json") json_out = v;
-    else {
-      std::cerr << "unknown option " << k << "\n";
-      return 2;
-    }
-  }
-  if (model.empty() || landmarks.empty() || scenario.empty()) {
-    std::cerr << "usage: bench_factorisation --model M --landmarks L --scenario S [--repeats N] [--json F]\n";
-    return 2;
-  }
+  const auto args = bench::parse_solve_case_args(argc, argv, {"--repeats"}, "bench_factorisation --model M --landmarks L --scenario S [--repeats N] [--json F]");
+  if (!args) return 2;
+  const std::string json_out = args->json_out;
+  const int repeats = args->extra.count("--repeats") ? std::stoi(args->extra.at("--repeats")) : 3;
   try {
-    auto input = simulation::read_solve_case(model, landmarks, scenario);
+    auto input = simulation::read_solve_case(args->model, args->landmarks, args->scenario);
     const simulation::Scenario& sc = input.scenario;
     MechanicsProblem pb(std::move(input.built.fe));
     MechanicsState s = pb.initial_state();
@@ -172,6 +160,10 @@ int main(int argc, char** argv) {
     const auto t_llt = timed(repeats, [&] { llt.factorize(Kuu); return llt.info() == Eigen::Success; });
     out["cholmod_supernodal_llt_displacement_block_s"] = median(t_llt);
     out["displacement_unknowns"] = n_u;
+    // one solve on those factors: what each application of a block preconditioner built on them
+    // would cost, against stage_solve_s on the whole system
+    const Eigen::VectorXd rhs_u = Eigen::VectorXd::Ones(n_u);
+    out["cholmod_supernodal_llt_displacement_block_solve_s"] = median(timed(repeats, [&] { return Eigen::VectorXd(llt.solve(rhs_u)).allFinite(); }));
 
     const double base = out["stage_" + stage->name() + "_s"].get<double>();
     for (auto& [k, v] : out.items())

@@ -2,7 +2,8 @@
 # Builds Pneuma and runs the benchmarks; results (JSON) go to build/bench-results/.
 # usage: scripts/bench.sh [NAME...]
 #   names: driver_noop labels mesh solve solve_scaling cooks register breathing breathing_thesis_scale cpr
-#   (default: all but the last three, which take longer than the rest together)
+#          cpr_linear_algebra
+#   (default: all but the last four, which take longer than the rest together)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PNEUMA_BUILD_DIR:-$root/build}"
@@ -165,6 +166,16 @@ PY
         --probes "$dir/cpr/probes.csv" --log "$dir/cpr/solver_log.json" -q
       /usr/bin/python3 "$root/scripts/solve_split.py" "$dir/cpr/solver_log.json" "$results/cpr_split.json" --until 0.6
       /usr/bin/python3 -c 'import json, sys; w = json.load(open(sys.argv[1]))["until"]["wall_s"]; print(f"  one compression cycle: {w:.1f} s; goal 180 s, ratio {w / 180:.2f}")' "$results/cpr_split.json"
+      ;;
+    cpr_linear_algebra)
+      # the CPR model's tangent (first step, at rest): the whole system's LU against CHOLMOD's
+      # Cholesky of the displacement block, alone and as a block preconditioner with an
+      # approximate pressure Schur complement (docs/cpr.md, "Speed")
+      breathing_model 1.3
+      "$bin/bench_factorisation" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
+        --scenario "$root/config/scenarios/cpr/cpr_open.yaml" --repeats 3 --json "$results/cpr_factorisation.json"
+      "$bin/bench_block_preconditioner" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
+        --scenario "$root/config/scenarios/cpr/cpr_open.yaml" --json "$results/cpr_block_preconditioner.json"
       ;;
     register)
       # the sample 4D-CT (10 phases, 3 mm) registered to phase 00 with the stage's defaults;
