@@ -25,6 +25,7 @@
 #include "mechanics/solver/linear_solver.h"
 #include "simulation/solve_case.h"
 #include "solve_case_args.h"
+#include "sparse_block.h"
 
 using namespace pneuma;
 using namespace pneuma::mechanics;
@@ -34,20 +35,6 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// The block of K with rows in `rows` and columns in `cols` (index maps: -1 = not in the block).
-Sparse block(const Sparse& K, const std::vector<int>& row_index, int n_rows, const std::vector<int>& col_index, int n_cols) {
-  std::vector<Eigen::Triplet<double, int>> t;
-  for (int c = 0; c < K.outerSize(); ++c) {
-    const int cc = col_index[static_cast<std::size_t>(c)];
-    if (cc < 0) continue;
-    for (Sparse::InnerIterator it(K, c); it; ++it)
-      if (const int rr = row_index[static_cast<std::size_t>(it.row())]; rr >= 0) t.emplace_back(rr, cc, it.value());
-  }
-  Sparse B(n_rows, n_cols);
-  B.setFromTriplets(t.begin(), t.end());
-  return B;
-}
 
 }  // namespace
 
@@ -77,8 +64,8 @@ int main(int argc, char** argv) {
       else p_index[static_cast<std::size_t>(i)] = static_cast<int>(p_of.size()), p_of.push_back(i);
     }
     const int nu = static_cast<int>(u_of.size()), np = static_cast<int>(p_of.size());
-    const Sparse A = block(K, u_index, nu, u_index, nu), B_up = block(K, u_index, nu, p_index, np), B_pu = block(K, p_index, np, u_index, nu),
-                 C = block(K, p_index, np, p_index, np);
+    const Sparse A = bench::sparse_block(K, u_index, nu, u_index, nu), B_up = bench::sparse_block(K, u_index, nu, p_index, np),
+                 B_pu = bench::sparse_block(K, p_index, np, u_index, nu), C = bench::sparse_block(K, p_index, np, p_index, np);
     Eigen::VectorXd d_inv = A.diagonal().cwiseInverse();
     const Sparse S = Sparse(C - B_pu * d_inv.asDiagonal() * B_up);
     std::cerr << fmt::format("{} unknowns: {} displacement, {} other; S has {} nonzeros\n", n, nu, np, S.nonZeros());

@@ -23,6 +23,7 @@
 #include "mechanics/solver/linear_solver.h"
 #include "simulation/solve_case.h"
 #include "solve_case_args.h"
+#include "sparse_block.h"
 
 using namespace pneuma;
 using namespace pneuma::mechanics;
@@ -148,13 +149,7 @@ int main(int argc, char** argv) {
     int n_u = 0;
     for (int i = 0; i < pb.unknowns(); ++i)
       if (pb.is_displacement()[static_cast<std::size_t>(i)]) u_index[static_cast<std::size_t>(i)] = n_u++;
-    std::vector<Eigen::Triplet<double, int>> trip;
-    for (int c = 0; c < K0.outerSize(); ++c)
-      for (Sparse::InnerIterator it(K0, c); it; ++it)
-        if (u_index[static_cast<std::size_t>(it.row())] >= 0 && u_index[static_cast<std::size_t>(c)] >= 0)
-          trip.emplace_back(u_index[static_cast<std::size_t>(it.row())], u_index[static_cast<std::size_t>(c)], it.value());
-    Sparse Kuu(n_u, n_u);
-    Kuu.setFromTriplets(trip.begin(), trip.end());
+    const Sparse Kuu = bench::sparse_block(K0, u_index, n_u, u_index, n_u);
     Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> llt;
     llt.analyzePattern(Kuu);
     const auto t_llt = timed(repeats, [&] { llt.factorize(Kuu); return llt.info() == Eigen::Success; });

@@ -164,8 +164,7 @@ PY
         "$bin/pneuma-solve" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \
         --scenario "$root/config/scenarios/cpr/cpr_open.yaml" --results "$dir/cpr/results" \
         --probes "$dir/cpr/probes.csv" --log "$dir/cpr/solver_log.json" -q
-      /usr/bin/python3 "$root/scripts/solve_split.py" "$dir/cpr/solver_log.json" "$results/cpr_split.json" --until 0.6
-      /usr/bin/python3 -c 'import json, sys; w = json.load(open(sys.argv[1]))["until"]["wall_s"]; print(f"  one compression cycle: {w:.1f} s; goal 180 s, ratio {w / 180:.2f}")' "$results/cpr_split.json"
+      /usr/bin/python3 "$root/scripts/solve_split.py" "$dir/cpr/solver_log.json" "$results/cpr_split.json" --until 0.6 --goal 180
       ;;
     cpr_linear_algebra)
       # the CPR model's tangent (first step, at rest): the whole system's LU against CHOLMOD's

@@ -2,17 +2,25 @@
 """The time split of one pneuma-solve run from its solver_log.json: unknowns, steps, Newton
 iterations, per-iteration assembly / factorisation / solve, the assembly share; printed and
 written as JSON. With --until T, also the wall time and counts of the run up to the step that
-ends at time T (s): one CPR compression cycle of a longer run, say.
-usage: solve_split.py solver_log.json out.json [--until T]"""
+ends at time T (s): one CPR compression cycle of a longer run, say; with --goal G (s), that
+wall time against the goal.
+usage: solve_split.py solver_log.json out.json [--until T [--goal G]]"""
 import json
 import sys
 
 args = sys.argv[1:]
-until = None
-if "--until" in args:
-    k = args.index("--until")
-    until = float(args[k + 1])
+
+
+def option(name):
+    if name not in args:
+        return None
+    k = args.index(name)
+    value = float(args[k + 1])
     del args[k:k + 2]
+    return value
+
+
+until, goal = option("--until"), option("--goal")
 log = json.load(open(args[0]))
 t = log["time_split_s"]
 its = sum(len(s["iterations"]) for s in log["steps"])
@@ -32,4 +40,7 @@ if until is not None:
     out["until"] = part
     print(f"  up to t = {until} s: {part['wall_s']:.1f} s, {part['iterations']} Newton iterations in {part['steps']} steps, "
           f"{part['gmres_iterations']} GMRES iterations")
+    if goal:
+        part["goal_s"], part["ratio_to_goal"] = goal, part["wall_s"] / goal
+        print(f"  goal {goal:.0f} s up to t = {until} s, ratio {part['ratio_to_goal']:.2f}")
 json.dump(out, open(args[1], "w"), indent=1)
