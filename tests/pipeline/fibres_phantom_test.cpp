@@ -329,6 +329,41 @@ TEST_F(FibresPhantom, EveryLandmarkIsFoundAndRibNeckAxesMatchThePhantom) {
   EXPECT_NEAR(apex[2].get<double>(), apex_true[2].get<double>(), 6.0);
 }
 
+// The CPR force acts on the sternum itself over its lower half (thesis §5.1.2), not on the skin
+// over it: a solve that leaves the soft tissue out keeps every node of the set.
+TEST_F(FibresPhantom, SternalLoadingIsTheFrontOfTheLowerSternum) {
+  const auto& m = *mesh_;
+  std::vector<char> sternal(m.points.size(), 0);
+  double zlo = 1e300, zhi = -1e300;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    if (m.tet_label[t] != schema::kSternum) continue;
+    for (int v : m.tets[t]) {
+      sternal[static_cast<std::size_t>(v)] = 1;
+      zlo = std::min(zlo, m.points[static_cast<std::size_t>(v)].z());
+      zhi = std::max(zhi, m.points[static_cast<std::size_t>(v)].z());
+    }
+  }
+  const auto& faces = model_->landmarks["sternal_loading"];
+  ASSERT_GT(faces.size(), 20u);
+  double flo = 1e300, fhi = -1e300;
+  for (const auto& f : faces) {
+    Eigen::Vector3d p[3];
+    for (int a = 0; a < 3; ++a) {
+      const auto v = f[static_cast<std::size_t>(a)].get<std::size_t>();
+      ASSERT_TRUE(sternal[v]) << "node " << v << " of the loading surface is not on the sternum";
+      p[a] = m.points[v];
+    }
+    const Eigen::Vector3d c = (p[0] + p[1] + p[2]) / 3;
+    EXPECT_LT((p[1] - p[0]).cross(p[2] - p[0]).y(), 0) << "a face of the loading surface does not face forward";
+    EXPECT_LE(c.z(), 0.5 * (zlo + zhi) + 1e-9);
+    flo = std::min(flo, c.z());
+    fhi = std::max(fhi, c.z());
+  }
+  // it covers the lower half, not only the tip: most of the way from the tip to mid-height
+  std::cout << "sternum z " << zlo << " .. " << zhi << "; loading surface z " << flo << " .. " << fhi << "\n";
+  EXPECT_GT(fhi - flo, 0.8 * 0.5 * (zhi - zlo));
+}
+
 TEST(FibresStage, WritesTheModelLandmarksAndPicturesAndRefusesBadRules) {
   // the stage on a small mesh of its own: a two-rib slab and the files it writes
   TempDir dir;

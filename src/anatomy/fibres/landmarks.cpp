@@ -272,19 +272,23 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
     else out[key] = {{"hilum", node(m, hilum)}, {"nodes", set}};
   }
 
-  // sternal loading surface: outer triangles over the lower half of the sternum, facing forward
+  // sternal loading surface: the sternum's own front over its lower half, where the hands'
+  // force reaches the bone (thesis §5.1.2: 400 N on the sternum). Not the skin over it: the
+  // solves leave the soft tissue out, and the skin's patch then kept only the few nodes where
+  // the sternum's tip reaches the skin (the lowest 20 mm), which took all the force
   if (!sternum.empty()) {
     const auto [zlo, zhi] = z_range(P, sternum);
     json tris = json::array();
-    for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-      if (m.triangle_labels[f][1] != 0) continue;
-      const auto& t = m.triangles[f];
-      const Eigen::Vector3d c = (P[static_cast<std::size_t>(t[0])] + P[static_cast<std::size_t>(t[1])] + P[static_cast<std::size_t>(t[2])]) / 3;
-      const Eigen::Vector3d nrm = (P[static_cast<std::size_t>(t[1])] - P[static_cast<std::size_t>(t[0])]).cross(P[static_cast<std::size_t>(t[2])] - P[static_cast<std::size_t>(t[0])]);
+    // faces between the sternum and the soft tissue or the outside, oriented out of the bone
+    const json front = faces(m, [](int a, int b) { return a == schema::kSternum && (b == schema::kBackground || b == schema::kSoftTissue); });
+    for (const auto& t : front) {
+      const Eigen::Vector3d a = P[t[0].get<std::size_t>()], b = P[t[1].get<std::size_t>()], d = P[t[2].get<std::size_t>()];
+      const Eigen::Vector3d c = (a + b + d) / 3;
+      const Eigen::Vector3d nrm = (b - a).cross(d - a);
       if (nrm.y() < 0 && std::abs(c.x() - ctx.axis.centre.x()) <= p.sternal_load_half_width_mm && c.z() >= zlo && c.z() <= 0.5 * (zlo + zhi))
-        tris.push_back({t[0], t[1], t[2]});
+        tris.push_back(t);
     }
-    if (tris.empty()) miss("sternal_loading", "no outer surface in front of the lower sternum");
+    if (tris.empty()) miss("sternal_loading", "no front surface on the lower sternum");
     else out["sternal_loading"] = tris;
   } else {
     miss("sternal_loading", "no sternum in the mesh");

@@ -11,7 +11,7 @@
 //                              L3 (dorsal) in plane Z (DESIGN.md "Diaphragm lines")
 //   airway_opening_{left,right} lung nodes within hilum_radius_mm of the hilum (the lung's most
 //                              medial surface point at mid-height)
-//   sternal_loading            outer-surface triangles over the lower sternum (CPR)
+//   sternal_loading            the sternum's front faces over its lower half (CPR)
 //   heart_outlet               heart nodes within heart_outlet_depth_mm of its top: the base,
 //                              where the great vessels leave (CPR: the circulation's outlet)
 //   fixed_vertebral            nodes on the lowest 5 mm of the lowest vertebra
