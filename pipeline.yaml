@@ -221,6 +221,9 @@ steps:
       targets: config/validation_targets.yaml
       registration:
         - "${register_fourdct.report}"
+      solver_log:
+        - "${solve_quiet_breathing.log}"
+        - "${solve_quiet_breathing_physiological.log}"
       pictures:
         - "${solve_quiet_breathing.pictures}"
         - "${solve_quiet_breathing_physiological.pictures}"

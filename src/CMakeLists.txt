@@ -120,6 +120,6 @@ pneuma_warnings(pneuma_measure)
 
 # The validation report: targets (config/validation_targets.yaml, built in as the default) and HTML.
 pneuma_embed_text(config/validation_targets.yaml validation_targets_yaml.h kValidationTargetsYaml)
-add_library(pneuma_report STATIC report/html.cpp report/validation_targets.cpp)
+add_library(pneuma_report STATIC report/html.cpp report/validation_targets.cpp report/load_budget_table.cpp)
 target_link_libraries(pneuma_report PUBLIC pneuma_io PRIVATE fmt::fmt)
 pneuma_warnings(pneuma_report)

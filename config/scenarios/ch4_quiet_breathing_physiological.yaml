@@ -1,6 +1,7 @@
 # The quiet breath with the physiological model parts (issue 28; docs/breathing.md): a compliant
 # abdomen, elastic rib joints, the thesis's activation map times 0.3, a lung of physiological
-# compliance. The comments below the first block are the thesis set-up's, which this changes.
+# compliance, a heart as soft as passive myocardium. The comments below the first block are the
+# thesis set-up's, which this changes.
 # Thesis §4.1-4.2: quiet breathing with porous lungs. The inspiratory intercostals (external
 # layer and parasternal) and the diaphragm contract at gamma = 0.3 with the activation alpha(t)
 # of REFERENCES.md (Albanese et al. 2016: 5 s period, 1.875 s inspiration); the abdominal
@@ -32,7 +33,14 @@ materials:
   # lungs, with the thesis's Poisson ratio (0.30): the thesis's mu and lambda times 6.2. The
   # thesis's K is 0.15 kPa, a compliance of 1.3 L/cmH2O (docs/breathing.md).
   lung: {law: porous_neo_hookean, mu: 4.29e-4, lambda: 6.45e-4, permeability: 9.0e7}
-  heart: {law: neo_hookean, mu: 0.21, lambda: 0.32}
+  # The heart at the stiffness of passive (diastolic) myocardium instead of the thesis's
+  # mu = 0.21 MPa, which holds the central tendon up like a strut (docs/breathing.md): Wen et al.,
+  # Magn Reson Med 2005;54:538 measured the elastic modulus of the left ventricle's wall in dogs
+  # at 2.6-3.8 kPa by MRI and 3.0-3.8 kPa by strain gauge; for a nearly incompressible solid
+  # mu = E / 3 = 1.1 kPa. nu = 0.49 [estimate]: the blood-filled organ keeps its volume over a
+  # breath. The heart stiffens in each systole (Sack et al. 2009); docs/breathing.md gives the
+  # breath at ten times this value.
+  heart: {law: neo_hookean, mu: 1.1e-3, lambda: 0.054}
   # The mediastinum and the endothoracic lining (the soft tissue between the pleural layer and
   # the ribs) close both pleural cavities: without them the pleural layers' outer faces are free
   # and the lungs follow the diaphragm at constant volume (docs/breathing.md). Not in the

@@ -17,6 +17,7 @@
 #include "io/stage_cli.h"
 #include "render/line_chart.h"
 #include "report/html.h"
+#include "report/load_budget_table.h"
 #include "report/validation_targets.h"
 #include "validation_targets_yaml.h"
 #include "core/version.h"
@@ -167,6 +168,44 @@ std::string cpr_section(const std::vector<nlohmann::json>& metrics, const nlohma
   return body;
 }
 
+// Where the muscles' work went (solver_log.json's load budget, docs/solve.md): per solve a table
+// at its last step and the budget's terms over time, so that a reader sees which tissue takes the
+// work that should have moved the lungs.
+std::string budget_section(const std::vector<std::pair<std::string, report::RunBudget>>& budgets, Charts& charts) {
+  if (budgets.empty()) return "";
+  std::string body = "<h2>Where the muscles' work goes (load budget)</h2>\n<p class=\"note\">Cumulative from rest, mJ (N mm): what came in (each muscle group's work, "
+                     "each external load's) and where it went (the strain energy stored by each tissue group and in the elastic joints, the work against each "
+                     "pressure field); the closure is the time integration's error. The chart draws the terms of 5 % of the work in or more, the rest summed.</p>\n";
+  for (const auto& [source, run] : budgets) {
+    const auto& last = run.steps.back();
+    body += "<h3>" + escape(run.run.empty() ? source : run.run) + fmt::format(" (t = {:g} s)</h3>\n", last.time_s);
+    body += report::table({"term", "of", "mJ", "share of the work in"}, report::budget_rows(run));
+    render::LineChart chart{.title = "Load budget: " + (run.run.empty() ? source : run.run), .x_label = "time (s)", .y_label = "mJ", .series = {}, .width = 900, .height = 480, .integer_x = false, .bars = false};
+    int colour = 0;
+    const auto add = [&](const std::string& name, const std::function<double(const report::BudgetStep&)>& value, bool dashed) {
+      render::ChartSeries s{.name = name, .x = {}, .y = {}, .dashed = dashed, .colour = colour++};
+      for (const auto& st : run.steps) s.x.push_back(st.time_s), s.y.push_back(value(st));
+      chart.series.push_back(s);
+    };
+    add("work in (all)", [](const report::BudgetStep& st) { return st.in_mJ; }, false);
+    const auto drawn = [&](const report::BudgetEntry& e) { return e.side == "in" || std::abs(e.mJ) >= 0.05 * std::abs(last.in_mJ); };
+    for (const auto& e : last.entries) {
+      if (!drawn(e)) continue;
+      const std::string label = e.side == "in" ? "work of " : e.kind == "stored (strain energy)" ? "stored in " : "against the pressure in ";
+      add(label + e.name, [kind = e.kind, name = e.name](const report::BudgetStep& st) { return report::budget_value(st, kind, name); }, e.side == "in");
+    }
+    add("the rest (each under 5 % of the work in)", [&](const report::BudgetStep& st) {
+      double rest = 0;
+      for (const auto& e : last.entries)
+        if (!drawn(e)) rest += report::budget_value(st, e.kind, e.name);
+      return rest;
+    }, false);
+    add("closure", [](const report::BudgetStep& st) { return st.closure_mJ; }, true);
+    body += "<div class=\"figures\">" + charts.draw(chart, "load budget over time") + "</div>\n";
+  }
+  return body;
+}
+
 bool any_frames(const std::vector<nlohmann::json>& metrics, const std::function<bool(const nlohmann::json&)>& has) {
   for (const auto& m : metrics)
     for (const auto& f : m.value("frames", nlohmann::json::array()))
@@ -193,6 +232,14 @@ void run(StageContext& ctx) {
   std::vector<std::pair<std::string, nlohmann::json>> registrations;
   if (ctx.has_input("registration"))
     for (const auto& f : ctx.inputs("registration")) registrations.emplace_back(f.parent_path().filename().string(), io::read_json_file(f));
+
+  std::vector<std::pair<std::string, report::RunBudget>> budgets;
+  if (ctx.has_input("solver_log"))
+    for (const auto& f : ctx.inputs("solver_log")) {
+      auto b = report::read_run_budget(io::read_json_file(f), f.string());
+      if (!b) throw InputError(f.string() + ": this solver_log.json has no load budget (a solve before stage version 11); rerun the solve");
+      budgets.emplace_back(f.parent_path().filename().string(), std::move(*b));
+    }
 
   std::optional<nlohmann::json> cpr_study;
   if (ctx.has_input("cpr_study")) {
@@ -371,6 +418,7 @@ void run(StageContext& ctx) {
     body += figs + "</div>\n<p class=\"note\">The lungs with their pleural layer: element volumes of a simulation, the Jacobian of a field. Dashed: the air that crossed a simulation's airway boundary, and the target band.</p>\n";
   }
 
+  body += budget_section(budgets, charts);
   body += cpr_section(metrics, cpr_study ? &*cpr_study : nullptr, charts);
 
   // Registration.

@@ -148,6 +148,52 @@ TEST(ReportStage, ShowsCprRunsTheirTargetAndTheThesisComparisons) {
   EXPECT_FALSE(fs::exists(d / "report2.html"));
 }
 
+// A solve's log with its load budget (pneuma-solve's solver_log.json, steps[].budget): the report
+// shows the last step's table, each term's share of the work in, and the chart over time.
+nlohmann::json solver_log_with_budget() {
+  nlohmann::json steps = nlohmann::json::array();
+  for (int k = 1; k <= 3; ++k) {
+    const double s = k / 3.0;
+    steps.push_back({{"step", k}, {"time_s", 0.5 * k}, {"iterations", 4},
+                     {"budget", {{"muscle_work_mJ", {{"diaphragm", 600 * s}, {"intercostals", 100 * s}}}, {"load_work_mJ", {{"cavity abdomen", -10 * s}}},
+                                 {"strain_energy_mJ", {{"diaphragm_muscle", 420 * s}, {"lung", 150 * s}, {"bone", 5 * s}}},
+                                 {"pressure_work_mJ", {{"lung", 100 * s}}}, {"in_mJ", 690 * s}, {"out_mJ", 675 * s}, {"closure_mJ", 15 * s},
+                                 {"reaction_N", {{"vertebra", {0, 0, 1}}}}}}});
+  }
+  return {{"scenario", "quiet breathing, test"}, {"completed", true}, {"steps", steps}};
+}
+
+TEST(ReportStage, ShowsEachSolvesLoadBudget) {
+  TempDir d;
+  pneuma::test::write_text(d / "m.json", simulation_metrics().dump());
+  fs::create_directories(d / "solve");
+  pneuma::test::write_text(d / "solve" / "solver_log.json", solver_log_with_budget().dump());
+  ProcessResult r = run(d, {"--metrics", "m.json", "--solver_log", "solve/solver_log.json", "--report", "report.html"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string html = pneuma::test::read_text(d / "report.html");
+  for (const char* text : {"Where the muscles' work goes (load budget)", "quiet breathing, test (t = 1.5 s)", "<td>diaphragm</td><td>600.00</td><td>87.0 %</td>",
+                           "<td>diaphragm_muscle</td><td>420.00</td><td>60.9 %</td>", "<td>cavity abdomen</td><td>-10.00</td><td>-1.4 %</td>", "<td>15.00</td><td>2.2 %</td>"})
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+  std::size_t images = 0;
+  for (std::size_t at = html.find("data:image/png;base64,"); at != std::string::npos; at = html.find("data:image/png;base64,", at + 1)) ++images;
+  EXPECT_EQ(images, 7u + 1u) << "the breathing charts and the budget's";
+  // A log without a budget (a solve before it existed) and a malformed one are refused by name.
+  nlohmann::json old = solver_log_with_budget();
+  for (auto& st : old["steps"]) st.erase("budget");
+  pneuma::test::write_text(d / "old_log.json", old.dump());
+  nlohmann::json bad = solver_log_with_budget();
+  bad["steps"][1]["budget"]["strain_energy_mJ"]["lung"] = "a lot";
+  pneuma::test::write_text(d / "bad_log.json", bad.dump());
+  pneuma::test::write_text(d / "report.html", "good");
+  for (const auto& [file, says] : std::vector<std::pair<std::string, std::string>>{{"old_log.json", "no load budget"}, {"bad_log.json", "steps[1].budget.strain_energy_mJ.lung is not a number"}}) {
+    r = run(d, {"--metrics", "m.json", "--solver_log", file, "--report", "report.html"});
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << r.output;
+    EXPECT_EQ(pneuma::test::read_text(d / "report.html"), "good");
+  }
+}
+
 TEST(ReportStage, RefusesBadInput) {
   TempDir d;
   pneuma::test::write_text(d / "m.json", simulation_metrics().dump());
