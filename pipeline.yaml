@@ -180,6 +180,44 @@ steps:
       report: report.html
       summary: report.json
 
+  # The labels with the diaphragm's zone of apposition (docs/labels.md), meshed and given fibres
+  # as the breathing model is: the model of the physiological breath.
+  labels_apposition:
+    stage: labels
+    inputs:
+      segmentation: "${case.segmentation}"
+      ct: "${case.ct}"
+    outputs:
+      tissue: breathing/apposition/labels/tissue.nii.gz
+      labels: breathing/apposition/labels/labels.json
+      report: breathing/apposition/labels/labels_report.json
+    params:
+      spacing: 1.5
+      diaphragm_apposition_reach: 15
+
+  mesh_breathing_apposition:
+    stage: mesh
+    inputs:
+      tissue: "${labels_apposition.tissue}"
+      labels: "${labels_apposition.labels}"
+    outputs:
+      mesh: breathing/apposition/model/mesh.vtu
+      surfaces: breathing/apposition/model/surfaces.vtp
+      report: breathing/apposition/model/mesh_report.json
+    params:
+      size_scale: 1.3
+      cell_size_by_group: {bone: 4.5, cartilage: 3, tendon: 3, intercostal_muscle: 2.2, diaphragm_muscle: 3, lung: 12, heart: 9, abdomen: 15, soft_tissue: 12, mediastinum: 10, endothoracic: 12}
+
+  fibres_breathing_apposition:
+    stage: fibres
+    inputs:
+      mesh: "${mesh_breathing_apposition.mesh}"
+      tissue: "${labels_apposition.tissue}"
+      activation: config/activation_thesis.yaml
+    outputs:
+      model: breathing/apposition/model/model.vtu
+      landmarks: breathing/apposition/model/landmarks.json
+
   # The same report with the quiet-breathing cycle as the simulation (target `breathing`):
   # lung volume, air, alveolar and pleural pressure against their physiological ranges.
   # The same breath with the physiological model parts of issue 28 (docs/breathing.md, "Towards a
@@ -188,8 +226,8 @@ steps:
   solve_quiet_breathing_physiological:
     stage: solve
     inputs:
-      model: "${fibres_breathing.model}"
-      landmarks: "${fibres_breathing.landmarks}"
+      model: "${fibres_breathing_apposition.model}"
+      landmarks: "${fibres_breathing_apposition.landmarks}"
       scenario: config/scenarios/ch4_quiet_breathing_physiological.yaml
     outputs:
       results: breathing/quiet_physiological/results
@@ -200,8 +238,8 @@ steps:
   measure_quiet_breathing_physiological:
     stage: measure
     inputs:
-      model: "${fibres_breathing.model}"
-      landmarks: "${fibres_breathing.landmarks}"
+      model: "${fibres_breathing_apposition.model}"
+      landmarks: "${fibres_breathing_apposition.landmarks}"
       results: "${solve_quiet_breathing_physiological.results}"
       probes: "${solve_quiet_breathing_physiological.probes}"
     outputs:
@@ -769,7 +807,7 @@ steps:
 targets:
   intercostal: [solve_external_5, febio_external_5, solve_internal_5, solve_craniocaudal_5, solve_all_inspiratory, solve_all_expiratory]
   thorax: [solve_thorax_intercostals, solve_thorax_diaphragm, solve_thorax_both]
-  breathing: [solve_quiet_breathing, measure_quiet_breathing, solve_quiet_breathing_physiological, measure_quiet_breathing_physiological, report_breathing, solve_quiet_breathing_resistance, solve_quiet_breathing_contact, measure_quiet_breathing_contact]
+  breathing: [solve_quiet_breathing, measure_quiet_breathing, labels_apposition, mesh_breathing_apposition, fibres_breathing_apposition, solve_quiet_breathing_physiological, measure_quiet_breathing_physiological, report_breathing, solve_quiet_breathing_resistance, solve_quiet_breathing_contact, measure_quiet_breathing_contact]
   cpr: [solve_cpr_open, solve_cpr_occluded, solve_cpr_open_occluded, solve_cpr_occluded_open, solve_cpr_occluded_open_occluded_open, cpr_study, report_cpr]
   fragments: [solve_external_f1, solve_external_f2, solve_external_f3, solve_external_f4, solve_external_f5, solve_external_f6, solve_external_f7, solve_external_f8, solve_internal_f1, solve_internal_f2, solve_internal_f3, solve_internal_f4, solve_internal_f5, solve_internal_f6, solve_internal_f7, solve_internal_f8, sweep_fragments]
 

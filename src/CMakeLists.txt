@@ -2,7 +2,7 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @O
 
 add_library(pneuma_core STATIC
   core/atomic_output.cpp core/hash.cpp core/log.cpp core/paths.cpp core/progress.cpp core/stage_spec.cpp
-  core/volume.cpp core/distance_transform.cpp core/rigid_fit.cpp core/gaussian_blur.cpp)
+  core/volume.cpp core/distance_transform.cpp core/rigid_fit.cpp core/gaussian_blur.cpp core/convex_hull_2d.cpp)
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(pneuma_core PUBLIC fmt::fmt OpenSSL::Crypto Threads::Threads Eigen3::Eigen)
 pneuma_warnings(pneuma_core)

@@ -30,7 +30,7 @@ endfunction()
 
 pneuma_test(test_core
   SOURCES unit/core/hash_test.cpp unit/core/atomic_output_test.cpp unit/core/paths_test.cpp unit/core/rigid_fit_test.cpp
-    unit/core/distance_transform_test.cpp
+    unit/core/distance_transform_test.cpp unit/core/convex_hull_2d_test.cpp
   LIBS pneuma_core)
 pneuma_test(test_io
   SOURCES unit/io/yaml_reader_test.cpp unit/io/params_test.cpp

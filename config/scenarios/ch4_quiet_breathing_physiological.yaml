@@ -1,7 +1,8 @@
 # The quiet breath with the physiological model parts (issue 28; docs/breathing.md): a compliant
 # abdomen, elastic rib joints, the thesis's activation map times 0.3, a lung of physiological
-# compliance, a heart as soft as passive myocardium. The comments below the first block are the
-# thesis set-up's, which this changes.
+# compliance, a heart as soft as passive myocardium, the diaphragm sliding along the rib cage (on
+# the model with its zone of apposition: pipeline step fibres_breathing_apposition). The comments
+# below the first block are the thesis set-up's, which this changes.
 # Thesis §4.1-4.2: quiet breathing with porous lungs. The inspiratory intercostals (external
 # layer and parasternal) and the diaphragm contract at gamma = 0.3 with the activation alpha(t)
 # of REFERENCES.md (Albanese et al. 2016: 5 s period, 1.875 s inspiration); the abdominal
@@ -76,6 +77,12 @@ airways:
 # k_t 21 N/mm and K_a 868 N mm/rad about the neck axis are the medians of J Biomech 2024;163:111923
 # (28 N at 1.08-1.55 mm; 13.2 deg at +-0.1 N m); across the axis k_t d^2 / 4 [estimate].
 rib_joints: {translational: 21, axial_rotational: 868}
+# The diaphragm slides along the rib cage (its zone of apposition on the model of the labels'
+# diaphragm_apposition_reach; docs/breathing.md): a small-sliding penalty contact on its faces
+# against the chest wall, joined within 3 mm of its lower border (the insertion), as in
+# ch4_quiet_breathing_contact.yaml.
+contacts:
+  - {set: contact, penalty: 0.5, tied_band: 3, sliding: small}   # MPa/mm, mm
 rest_state: {pleural_pressure_cmH2O: -5}
 time: {end: 5, step: 0.125, max_step: 0.25}
 outputs:

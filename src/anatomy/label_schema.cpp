@@ -40,6 +40,7 @@ std::optional<LabelInfo> describe(std::uint8_t id) {
     case kDiaphragmCrural: return make(Tissue::DiaphragmCrural, 0, 0);
     case kMediastinum: return make(Tissue::Mediastinum, 0, 0);
     case kEndothoracic: return make(Tissue::Endothoracic, 0, 0);
+    case kDiaphragmApposition: return make(Tissue::DiaphragmCostal, 0, kAppositionIndex);
     default: break;
   }
   auto in = [&](int base, int count) { return id >= base && id < base + count; };
@@ -111,6 +112,7 @@ std::string label_name(std::uint8_t id) {
   if (!d) return "unused_" + std::to_string(id);
   std::string name = tissue_name(d->tissue);
   if (d->tissue == Tissue::Vertebra) return "vertebra_" + vertebra_name(d->index);
+  if (id == kDiaphragmApposition) return "diaphragm_costal_apposition";
   if (d->side) name += d->side > 0 ? "_left" : "_right";
   if (d->index) name += "_" + std::to_string(d->index);
   return name;
@@ -122,7 +124,7 @@ bool is_vertebra(std::uint8_t id) { return id >= 20 && id < 37; }
 bool is_bone(std::uint8_t id) { return is_rib(id) || is_vertebra(id) || id == kSternum; }
 bool is_lung(std::uint8_t id) { return id == kLungLeft || id == kLungRight; }
 bool is_intercostal(std::uint8_t id) { return (id >= 100 && id < 122) || (id >= 130 && id < 152) || (id >= 160 && id < 182); }
-bool is_diaphragm(std::uint8_t id) { return id == kCentralTendon || id == kDiaphragmCostal || id == kDiaphragmCrural; }
+bool is_diaphragm(std::uint8_t id) { return id == kCentralTendon || id == kDiaphragmCostal || id == kDiaphragmCrural || id == kDiaphragmApposition; }
 
 nlohmann::json labels_json(const std::vector<std::uint8_t>& ids) {
   nlohmann::json list = nlohmann::json::array();

@@ -43,7 +43,11 @@ struct LabelInfo {
 
 inline constexpr std::uint8_t kBackground = 0, kSoftTissue = 1, kAbdomen = 2, kHeart = 3, kLungLeft = 4, kLungRight = 5,
                               kPleuraLeft = 6, kPleuraRight = 7, kSternum = 8, kCentralTendon = 9, kDiaphragmCostal = 10,
-                              kDiaphragmCrural = 11, kMediastinum = 12, kEndothoracic = 13;
+                              kDiaphragmCrural = 11, kMediastinum = 12, kEndothoracic = 13,
+                              kDiaphragmApposition = 14;  // the costal diaphragm's zone of apposition (index 1)
+
+// The costal diaphragm's index in its zone of apposition (its other voxels have none).
+inline constexpr int kAppositionIndex = 1;
 
 std::uint8_t vertebra(int index);   // 1..17 (T1..L5) -> 20..36
 std::uint8_t rib(int side, int k);  // 1..12: left 40..51, right 52..63

@@ -37,6 +37,7 @@ const StageSpec& labels_stage_spec() {
               {.name = "lung_smoothing", .type = T::Number, .default_json = "3.0", .help = "Gaussian smoothing of the lung surfaces (mm; 0: none)", .min = 0, .max = 10},
               {.name = "diaphragm_thickness", .type = T::Number, .default_json = "5", .help = "diaphragm sheet (mm)", .min = 1, .max = 15},
               {.name = "diaphragm_margin", .type = T::Number, .default_json = "12", .help = "sheet beyond the lung/heart footprint (mm)", .min = 0, .max = 50},
+              {.name = "diaphragm_apposition_reach", .type = T::Number, .default_json = "0", .help = "the diaphragm's zone of apposition: the abdomen's outer layer (as thick as the sheet) becomes costal diaphragm wherever a rib or cartilage is within this distance (mm; 0: none, the default: docs/labels.md)", .min = 0, .max = 40},
               {.name = "diaphragm_sternal_reach", .type = T::Number, .default_json = "0", .help = "the sheet is carried from its ventral rim down to the costal margin (xiphoid, cartilages 7-10) within this distance (mm; 0: not, the default for now: docs/labels.md); 60 reaches it on the sample", .min = 0, .max = 150},
               {.name = "central_tendon_fraction", .type = T::Number, .default_json = "0.3", .help = "central tendon share of the sheet", .min = 0, .max = 0.9},
               {.name = "crus_reach", .type = T::Number, .default_json = "8", .help = "crura around L1-L3 (mm)", .min = 0, .max = 40},

@@ -21,6 +21,7 @@ struct CompletionParams {
   double diaphragm_thickness = 5;       // mm [ANATOMY: 1.7 at FRC, 4.5 at TLC; >= 2 voxels]
   double diaphragm_margin = 12;         // mm the sheet reaches beyond the lung/heart footprint
   double diaphragm_sternal_reach = 0;   // mm: the sheet is carried from its rim to the costal margin within this distance (0: not; docs/labels.md)
+  double diaphragm_apposition_reach = 0;  // mm: the zone of apposition lines the rib cage where a rib or cartilage is this near (0: none; docs/labels.md)
   double central_tendon_fraction = 0.3; // of the sheet's area [E]
   double crus_reach = 8;                // mm around L1-L3 (right) / L1-L2 (left)
   double external_thickness = 3.0;      // mm [E 2-4]

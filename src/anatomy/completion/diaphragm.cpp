@@ -2,10 +2,12 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <functional>
 
 #include "anatomy/completion/completion.h"
 #include "anatomy/completion/volume_ops.h"
 #include "anatomy/label_schema.h"
+#include "core/convex_hull_2d.h"
 
 namespace pneuma::completion {
 
@@ -14,6 +16,10 @@ namespace {
 bool thoracic_content(std::uint8_t l) {
   return schema::is_lung(l) || l == schema::kPleuraLeft || l == schema::kPleuraRight || l == schema::kHeart;
 }
+// The zone of apposition keeps this far (mm) from the vertebrae, where the crura and the psoas
+// lie beside the spine, not the rib cage [estimate: two vertebral half-widths].
+constexpr double kAppositionSpineClearance = 20;
+
 bool replaceable(std::uint8_t l) { return l == schema::kBackground || l == schema::kSoftTissue || l == schema::kAbdomen; }
 
 // 2D morphology on a column mask by a disc of radius r (mm).
@@ -39,6 +45,33 @@ std::vector<char> erode2d(const Grid& g, const std::vector<char>& m, double r) {
   auto d = dilate2d(g, inv, r);
   for (auto& x : d) x = !x;
   return d;
+}
+
+// Voxels inside the rib cage: per axial slice, inside the convex hull of the rib and cartilage
+// voxels within `slab` mm above or below it (a slice alone cuts too few ribs for a hull).
+// What lies outside the ribs (the labels' abdomen reaches between the lower ribs to the skin)
+// is not in the cage.
+std::vector<char> inside_rib_cage(const LabelVolume& labels, const std::function<bool(std::uint8_t)>& is_cage, double slab) {
+  const Grid& g = labels.grid;
+  const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  std::vector<std::vector<Eigen::Vector2d>> per_slice(static_cast<std::size_t>(nz));
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        if (is_cage(labels.at(i, j, k))) per_slice[static_cast<std::size_t>(k)].emplace_back(i, j);
+  const int dk = static_cast<int>(std::ceil(slab / g.spacing.z()));
+  std::vector<char> inside(labels.data.size(), 0);
+  for (int k = 0; k < nz; ++k) {
+    std::vector<Eigen::Vector2d> pts;
+    for (int q = std::max(0, k - dk); q <= std::min(nz - 1, k + dk); ++q)
+      pts.insert(pts.end(), per_slice[static_cast<std::size_t>(q)].begin(), per_slice[static_cast<std::size_t>(q)].end());
+    const auto hull = convex_hull_2d(pts);
+    if (hull.size() < 3) continue;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        if (inside_convex_polygon(hull, Eigen::Vector2d(i, j))) inside[g.index(i, j, k)] = 1;
+  }
+  return inside;
 }
 
 // The sheet's heights (voxel k, per column) carried from its rim down to its ventral insertion,
@@ -379,7 +412,31 @@ nlohmann::json add_diaphragm_and_abdomen(LabelVolume& labels, const std::vector<
     closed += turn.size();
     abdomen -= turn.size();
   }
+  // 9. The zone of apposition (diaphragm_apposition_reach > 0): below the costophrenic angle the
+  // diaphragm lines the inner surface of the lower rib cage down to its insertion on the ribs
+  // and their cartilages, so that its fibres there run craniocaudally along the wall and their
+  // shortening pulls the dome down like a piston (De Troyer & Wilson 2016; ANATOMY.md: about
+  // 30 % of the inner rib-cage area). Here: the abdomen's outer layer, as thick as the sheet,
+  // wherever a rib or a cartilage is within the reach (which spans the interspaces between
+  // them), away from the spine (the crura's side). It ends by itself at the costal margin, below
+  // which the abdomen meets the abdominal wall, not the ribs.
+  std::size_t apposition = 0;
+  if (p.diaphragm_apposition_reach > 0) {
+    const auto is_cage = [](std::uint8_t l) { return schema::is_rib(l) || schema::is_cartilage(l); };
+    const auto cage = distance_to_labels(labels, is_cage);
+    const auto outside = distance_to_labels(labels, [](std::uint8_t l) { return l != schema::kAbdomen; });
+    const auto spine = distance_to_labels(labels, [](std::uint8_t l) { return schema::is_vertebra(l); });
+    const auto within_cage = inside_rib_cage(labels, is_cage, p.diaphragm_apposition_reach);
+    for (std::size_t v = 0; v < labels.data.size(); ++v) {
+      if (labels.data[v] != schema::kAbdomen || !within_cage[v]) continue;
+      if (outside.data[v] > p.diaphragm_thickness || cage.data[v] > p.diaphragm_apposition_reach || spine.data[v] <= kAppositionSpineClearance) continue;
+      labels.data[v] = schema::kDiaphragmApposition;
+      ++apposition;
+    }
+    abdomen -= apposition;
+  }
   report["built"] = true;
+  report["apposition_voxels"] = apposition;
   report["closing_voxels"] = closed;
   report["sheet_columns"] = cols.size();
   report["thickness_voxels"] = thick;

@@ -83,20 +83,33 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
     return d && (d->tissue == schema::Tissue::Abdomen || d->tissue == schema::Tissue::SoftTissue);
   };
   std::vector<char> done(elems.size(), 0);
+  // The zone of apposition (labels' diaphragm_apposition_reach): its fibres run craniocaudally
+  // along the rib cage, the vertical direction with its part across the wall (the horizontal
+  // outward direction) taken out. It is left out of the dome's harmonic field, whose rim it is.
+  const auto apposition = [](int l) { return l == schema::kDiaphragmApposition; };
+  for (std::size_t i = 0; i < elems.size(); ++i) {
+    const std::size_t t = static_cast<std::size_t>(elems[i]);
+    if (!apposition(m.tet_label[t])) continue;
+    const Eigen::Vector3d n = ctx.axis.outward(ctx.centroid[t]);
+    const Eigen::Vector3d up(0, 0, 1);
+    model.fibre[t] = (up - up.dot(n) * n).normalized();
+    done[i] = 1;
+  }
   for (const Muscle part : {Muscle::DiaphragmCostal, Muscle::DiaphragmCrural}) {
     const auto inserts_on = part == Muscle::DiaphragmCostal ? costal_attachment : crural_attachment;
     const char* name = part == Muscle::DiaphragmCostal ? "costal" : "crural";
     std::vector<std::size_t> in_part;
     std::vector<std::array<int, 4>> part_tets;
     for (std::size_t i = 0; i < elems.size(); ++i)
-      if (model.muscle[static_cast<std::size_t>(elems[i])] == part) in_part.push_back(i), part_tets.push_back(tets[i]);
+      if (model.muscle[static_cast<std::size_t>(elems[i])] == part && !apposition(m.tet_label[static_cast<std::size_t>(elems[i])]))
+        in_part.push_back(i), part_tets.push_back(tets[i]);
     if (in_part.empty()) continue;
     std::map<int, double> fixed;
     bool has_tendon = false, has_rim = false;
     for (const auto& q : part_tets)
       for (int v : q) {
         const bool tendon = ctx.touches(v, [](int l) { return l == schema::kCentralTendon; });
-        const bool rim = ctx.touches(v, inserts_on) && ctx.touches(v, below);
+        const bool rim = (ctx.touches(v, inserts_on) && ctx.touches(v, below)) || ctx.touches(v, apposition);
         if (tendon && !rim) fixed[v] = 0, has_tendon = true;
         else if (rim && !tendon) fixed[v] = 1, has_rim = true;
       }
@@ -116,7 +129,7 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
   // part (as the intercostals' fibres do).
   const auto normal = sheet_normals(ctx, elems, tets);
   for (std::size_t i = 0; i < elems.size(); ++i) {
-    if (!done[i] || !(normal[i].norm() > 0.5)) continue;
+    if (!done[i] || !(normal[i].norm() > 0.5) || apposition(m.tet_label[static_cast<std::size_t>(elems[i])])) continue;
     Eigen::Vector3d& f = model.fibre[static_cast<std::size_t>(elems[i])];
     const Eigen::Vector3d n = normal[i].normalized();
     const Eigen::Vector3d in_sheet = f - f.dot(n) * n;

@@ -202,6 +202,55 @@ TEST(Completion, DiaphragmSheetSeparatesLungFromAbdomen) {
     }
 }
 
+// The zone of apposition: under a dome of lungs a ring of rib voxels encloses the abdomen (and
+// the abdomen also lies outside it, as the labels' abdomen reaches between the lower ribs to the
+// skin), a vertebra stands inside the ring. The zone is the abdomen's outer layer inside the
+// ring, within the reach of a rib, away from the vertebra; none without the option.
+TEST(Completion, ZoneOfAppositionLinesTheRibCageInsideOnly) {
+  const Grid g = cube_grid(40, 1.5);
+  const auto build = [&](double reach) {
+    LabelVolume l(g, schema::kBackground);
+    for (int k = 0; k < 40; ++k)
+      for (int j = 4; j < 36; ++j)
+        for (int i = 4; i < 36; ++i) {
+          const double dome = 24 + 4 * std::cos((i - 20) / 12.0) * std::cos((j - 20) / 12.0);
+          if (k > dome) l.at(i, j, k) = i < 20 ? schema::kLungRight : schema::kLungLeft;
+          const double r = std::hypot(i - 20, j - 20);
+          if (k >= 8 && k <= 22 && r >= 15 && r < 17 && (k % 6) < 4) l.at(i, j, k) = schema::rib(i < 20 ? -1 : 1, 9 + k / 6);  // ribs, gaps between
+          if (k >= 4 && k <= 22 && std::abs(i - 20) <= 2 && j >= 12 && j <= 14) l.at(i, j, k) = schema::vertebra(13);
+        }
+    std::vector<char> body(g.voxel_count(), 1);
+    add_pleura(l, CompletionParams{});
+    CompletionParams p;
+    p.diaphragm_apposition_reach = reach;
+    const auto report = add_diaphragm_and_abdomen(l, body, p);
+    return std::make_pair(l, report);
+  };
+  const auto [off, off_report] = build(0);
+  EXPECT_EQ(counts(off)[schema::kDiaphragmApposition], 0u) << "off by default";
+  EXPECT_EQ(off_report["apposition_voxels"], 0);
+  const auto [l, report] = build(6);
+  const std::size_t zone = counts(l)[schema::kDiaphragmApposition];
+  EXPECT_GT(zone, 200u);
+  EXPECT_EQ(report["apposition_voxels"], zone);
+  const auto rib_distance = distance_to_labels(l, [](std::uint8_t x) { return schema::is_rib(x); });
+  const auto spine_distance = distance_to_labels(l, [](std::uint8_t x) { return schema::is_vertebra(x); });
+  const auto not_zone_or_abdomen = distance_to_labels(l, [](std::uint8_t x) { return x != schema::kAbdomen && x != schema::kDiaphragmApposition; });
+  std::size_t below_ribs = 0;  // more than the reach below the lowest rib
+  for (int k = 0; k < 40; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i) {
+        if (l.at(i, j, k) != schema::kDiaphragmApposition) continue;
+        const std::size_t v = g.index(i, j, k);
+        EXPECT_LT(std::hypot(i - 20, j - 20), 17.0) << "inside the ribs' outer surface, not outside the ring: " << i << " " << j << " " << k;
+        EXPECT_LE(rib_distance.data[v], 6.0 + 1e-9);
+        EXPECT_GT(spine_distance.data[v], 20.0) << "away from the vertebra";
+        EXPECT_LE(not_zone_or_abdomen.data[v], CompletionParams{}.diaphragm_thickness + 1e-9) << "the abdomen's outer layer, as thick as the sheet";
+        below_ribs += k < 8 - 4;
+      }
+  EXPECT_EQ(below_ribs, 0u) << "it ends within the reach (4 voxels) below the lowest rib (k = 8)";
+}
+
 TEST(Completion, IntercostalSheetBridgesTwoRibsInTwoLayers) {
   // Two parallel ribs (bars along x) in a wall 4 mm outside a lung slab.
   Grid g;
