@@ -39,15 +39,23 @@ sample_model() {
 }
 # the breathing model at a size_scale (at 1.3 pipeline.yaml's mesh_breathing, with its sheet
 # sizes) under $data/breathing_scale_<s>/; sets dir
+# breathing_model SCALE [apposition]: with "apposition", the labels with the diaphragm's zone of
+# apposition (pipeline.yaml's labels_apposition), the physiological breath's model
 breathing_model() {
-  local s="$1" sizes=()
+  local s="$1" sizes=() tissue="$data/tissue.nii.gz" labels="$data/labels.json"
   dir="$data/breathing_scale_$s"
+  if [ "${2:-}" = apposition ]; then
+    dir="$data/breathing_apposition_scale_$s" tissue="$data/apposition/tissue.nii.gz" labels="$data/apposition/labels.json"
+    [ -f "$tissue" ] || "$bin/pneuma-labels" --segmentation "$root/sample_data/phantom/segmentation.nii.gz" \
+      --ct "$root/sample_data/phantom/ct.nii.gz" --tissue "$tissue" --labels "$labels" --set diaphragm_apposition_reach=15 -q
+  else
+    sample_labels
+  fi
   mkdir -p "$dir"
-  sample_labels
   [ "$s" = 1.3 ] && sizes=(--set 'cell_size_by_group={"bone": 4.5, "cartilage": 3, "tendon": 3, "intercostal_muscle": 2.2, "diaphragm_muscle": 3, "lung": 12, "heart": 9, "abdomen": 15, "soft_tissue": 12, "mediastinum": 10, "endothoracic": 12}')
-  [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$data/tissue.nii.gz" --labels "$data/labels.json" --mesh "$dir/mesh.vtu" \
+  [ -f "$dir/mesh.vtu" ] || "$bin/pneuma-mesh" --tissue "$tissue" --labels "$labels" --mesh "$dir/mesh.vtu" \
     --surfaces "$dir/surfaces.vtp" --set size_scale="$s" "${sizes[@]}" -q
-  [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$data/tissue.nii.gz" --model "$dir/model.vtu" \
+  [ -f "$dir/model.vtu" ] || "$bin/pneuma-fibres" --mesh "$dir/mesh.vtu" --tissue "$tissue" --model "$dir/model.vtu" \
     --landmarks "$dir/landmarks.json" -q
 }
 for n in "${names[@]}"; do
@@ -141,13 +149,15 @@ PY
       # thesis chapter 4: the 5 s quiet-breathing cycle with porous lungs on the main job's
       # breathing model (pipeline.yaml's mesh_breathing: size_scale 1.3, intercostal sheets 2.2 x
       # 1.3 mm); goal <= 10 min. breathing_physiological: the same cycle with issue 28's
-      # physiological model parts (ch4_quiet_breathing_physiological.yaml), the same goal.
+      # physiological model parts (ch4_quiet_breathing_physiological.yaml) on the model with the
+      # diaphragm's zone of apposition (pipeline.yaml's fibres_breathing_apposition), the same goal.
       # breathing_thesis_scale (the slow run): the thesis's cycle meshed at the thesis's scale
       # (size_scale 1, the stage's default sizes), no goal
       s="${PNEUMA_BREATHING_SCALE:-1.3}" goal=600 scenario=ch4_quiet_breathing tag="" out=solve
       [ "$n" = breathing_thesis_scale ] && s=1 goal=0
-      [ "$n" = breathing_physiological ] && scenario=ch4_quiet_breathing_physiological tag=physiological_ out=solve_physiological
-      breathing_model "$s"
+      model=""
+      [ "$n" = breathing_physiological ] && scenario=ch4_quiet_breathing_physiological tag=physiological_ out=solve_physiological model=apposition
+      breathing_model "$s" $model
       rm -rf "${dir:?}/$out"
       "$bin/bench_run_timed" --name "breathing_${tag}scale_$s" --repeats 1 --goal "$goal" --json "$results/breathing_${tag}scale_$s.json" -- \
         "$bin/pneuma-solve" --model "$dir/model.vtu" --landmarks "$dir/landmarks.json" \

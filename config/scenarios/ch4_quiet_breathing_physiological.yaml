@@ -79,10 +79,11 @@ airways:
 rib_joints: {translational: 21, axial_rotational: 868}
 # The diaphragm slides along the rib cage (its zone of apposition on the model of the labels'
 # diaphragm_apposition_reach; docs/breathing.md): a small-sliding penalty contact on its faces
-# against the chest wall, joined within 3 mm of its lower border (the insertion), as in
-# ch4_quiet_breathing_contact.yaml.
+# against the chest wall, as in ch4_quiet_breathing_contact.yaml, joined within 3 mm of its lower
+# edge, the insertion on the ribs (tied_border: lowest; the default border would also join it
+# wherever the zone is one element thick, for there it touches the abdomen).
 contacts:
-  - {set: contact, penalty: 0.5, tied_band: 3, sliding: small}   # MPa/mm, mm
+  - {set: contact, penalty: 0.5, tied_band: 3, tied_border: lowest, sliding: small}   # MPa/mm, mm
 rest_state: {pleural_pressure_cmH2O: -5}
 time: {end: 5, step: 0.125, max_step: 0.25}
 outputs:

@@ -25,6 +25,10 @@ std::string group_of(int label) {
   return d ? schema::material_group(d->tissue) : std::string();
 }
 
+// tied_border: lowest, the horizontal radius within which a node must be the interface's lowest
+// to be on its lower edge [numerical: a few elements of the diaphragm's 3 mm]
+constexpr double kLowestBorderRadius = 10;  // mm
+
 bool insertion_side(int label) {
   const std::string g = group_of(label);
   return g == "abdomen" || g == "soft_tissue";
@@ -119,10 +123,28 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
   for (std::size_t e = 0; e < fe.tets.size(); ++e)
     if (!sides.count(group_of(built.labels[e])))
       for (int v : fe.tets[e]) third_tissue[static_cast<std::size_t>(v)] = 1;
+  // or (tied_border: lowest) the interface's lowest nodes, each within kLowestBorderRadius
+  // horizontally: a zone of apposition meets the abdomen along all its inner face, and only its
+  // lower edge inserts on the ribs
+  std::vector<char> lowest(fe.points.size(), 0);
+  if (c.tied_at_lowest)
+    for (int v : nodes) {
+      const Eigen::Vector3d& x = fe.points[static_cast<std::size_t>(v)];
+      bool is_lowest = true;
+      for (int u : nodes) {
+        const Eigen::Vector3d& y = fe.points[static_cast<std::size_t>(u)];
+        if (y.z() < x.z() && std::hypot(y.x() - x.x(), y.y() - x.y()) <= kLowestBorderRadius) {
+          is_lowest = false;
+          break;
+        }
+      }
+      lowest[static_cast<std::size_t>(v)] = is_lowest;
+    }
   std::vector<int> border;
   int at_third = 0;
   for (int v : nodes) {
-    const bool insertion = border_node[static_cast<std::size_t>(built.model_node[static_cast<std::size_t>(v)])];
+    const bool insertion = c.tied_at_lowest ? lowest[static_cast<std::size_t>(v)] != 0
+                                            : border_node[static_cast<std::size_t>(built.model_node[static_cast<std::size_t>(v)])] != 0;
     if (insertion || third_tissue[static_cast<std::size_t>(v)]) border.push_back(v);
     at_third += !insertion && third_tissue[static_cast<std::size_t>(v)];
   }

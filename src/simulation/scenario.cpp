@@ -343,7 +343,7 @@ ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size
   ContactSpec c;
   const std::string what = fmt::format("contacts[{}]", index);
   doc.require_map(n, what);
-  doc.allow_keys(n, {"set", "tissue", "tied_to", "penalty", "search_radius", "tied_band", "sliding", "sliding_groups"}, what);
+  doc.allow_keys(n, {"set", "tissue", "tied_to", "penalty", "search_radius", "tied_band", "tied_border", "sliding", "sliding_groups"}, what);
   auto group = [&](const YAML::Node& at, const std::string& g, const std::string& key) {
     if (std::find(material_groups().begin(), material_groups().end(), g) == material_groups().end())
       doc.fail(at, fmt::format("{}.{}: unknown material group '{}' ({})", what, key, g, fmt::join(material_groups(), ", ")));
@@ -365,6 +365,11 @@ ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size
   if (n["penalty"]) c.penalty = positive(doc, n["penalty"], what + ".penalty (MPa/mm)");
   if (n["search_radius"]) c.search_radius = positive(doc, n["search_radius"], what + ".search_radius (mm)");
   if (n["tied_band"]) c.tied_band = positive(doc, n["tied_band"], what + ".tied_band (mm)", true);
+  if (n["tied_border"]) {
+    const std::string b = doc.as_string(n["tied_border"], what + ".tied_border");
+    if (b != "abdomen" && b != "lowest") doc.fail(n["tied_border"], what + ".tied_border: 'abdomen' (default) or 'lowest', not '" + b + "'");
+    c.tied_at_lowest = b == "lowest";
+  }
   if (n["sliding_groups"])
     for (const std::string& g : doc.as_string_list(n["sliding_groups"], what + ".sliding_groups")) {
       if (std::find(material_groups().begin(), material_groups().end(), g) == material_groups().end())

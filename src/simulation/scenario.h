@@ -108,6 +108,12 @@ struct ContactSpec {
   double penalty = 0.05;       // MPa / mm
   double search_radius = 10;   // mm (large sliding)
   double tied_band = 10;       // mm
+  // which interface nodes are its lower border (the insertion), tied with the band about them:
+  // false, those on an abdomen or soft-tissue element in the full model (the diaphragm's rim where
+  // it meets the abdomen); true ("tied_border: lowest"), each node that is the interface's lowest
+  // within kLowestBorderRadius horizontally: the lower edge of a zone of apposition, which meets
+  // the abdomen along all its inner face
+  bool tied_at_lowest = false;
   bool small_sliding = true;
   // only the faces whose sliding (slave) side is of these material groups (empty: all), e.g.
   // [endothoracic] on inner_thorax_surface: the lungs on the chest wall, not on the mediastinum

@@ -69,6 +69,16 @@ contacts:
   - {set: contact, penalty: 1, tied_band: 6}
 )";
 
+// A contact pair's slave-surface nodes, and those of them also on the master surface (the joined ones).
+std::pair<std::set<int>, std::vector<int>> slave_and_joined_nodes(const mechanics::ContactPair& c) {
+  std::set<int> slave_nodes, master_nodes;
+  for (const auto& f : c.slave_faces) slave_nodes.insert(f.begin(), f.end());
+  for (const auto& f : c.master_faces) master_nodes.insert(f.begin(), f.end());
+  std::vector<int> shared;
+  std::set_intersection(slave_nodes.begin(), slave_nodes.end(), master_nodes.begin(), master_nodes.end(), std::back_inserter(shared));
+  return {slave_nodes, shared};
+}
+
 }  // namespace
 
 TEST(ContactSplit, SlaveSideGetsItsOwnNodesExceptAtTheInsertion) {
@@ -80,11 +90,7 @@ TEST(ContactSplit, SlaveSideGetsItsOwnNodesExceptAtTheInsertion) {
   ASSERT_EQ(b.fe.contacts.size(), 1u);
   const auto& c = b.fe.contacts[0];
   EXPECT_EQ(c.slave_faces.size(), 12u);  // 3 x 2 cells, 2 triangles each
-  std::set<int> slave_nodes, master_nodes;
-  for (const auto& f : c.slave_faces) slave_nodes.insert(f.begin(), f.end());
-  for (const auto& f : c.master_faces) master_nodes.insert(f.begin(), f.end());
-  std::vector<int> shared;
-  std::set_intersection(slave_nodes.begin(), slave_nodes.end(), master_nodes.begin(), master_nodes.end(), std::back_inserter(shared));
+  const auto [slave_nodes, shared] = slave_and_joined_nodes(c);
   EXPECT_EQ(shared.size(), 6u) << "the nodes within 6 mm of x = 15 (the abdomen's edge) stay joined";
   for (int v : shared) EXPECT_GE(b.fe.points[static_cast<std::size_t>(v)].x(), 10 - 1e-9);
   EXPECT_EQ(b.fe.points.size(), 42u + 6u) << "six interface nodes duplicated";
@@ -99,6 +105,67 @@ TEST(ContactSplit, SlaveSideGetsItsOwnNodesExceptAtTheInsertion) {
     EXPECT_LT(normal_z(c.slave_faces[i]), 0);
   }
   EXPECT_NE(b.notes.back().find("6 nodes of the sliding side"), std::string::npos) << b.notes.back();
+}
+
+// A zone of apposition on a wall: x < 5 rib, 5 < x < 10 the costal diaphragm's zone (label 14)
+// over the whole height, the abdomen inside it; the interface is vertical (x = 5). With
+// tied_border: lowest only its lower edge (z = 0) and the band above it stay joined; a bad value
+// is refused by name.
+TEST(ContactSplit, TiedBorderLowestJoinsOnlyTheLowerEdgeOfAVerticalInterface) {
+  const auto grid = test::structured_mesh(4, 2, 4, [](const Eigen::Vector3d& u) { return Eigen::Vector3d(20 * u.x(), 10 * u.y(), 20 * u.z()); });
+  meshing::TetMesh mesh;
+  mesh.points = grid.points;
+  mesh.tets = grid.tets;
+  for (const auto& t : grid.tets) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int v : t) c += grid.points[static_cast<std::size_t>(v)] / 4;
+    mesh.tet_label.push_back(c.x() < 5 ? schema::rib(1, 9) : c.x() < 10 ? schema::kDiaphragmApposition : schema::kAbdomen);
+  }
+  std::set<std::array<int, 3>> seen;
+  nlohmann::json faces = nlohmann::json::array();
+  for (const auto& t : grid.tets)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      for (int a = 0, k = 0; a < 4; ++a)
+        if (a != skip) f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(a)];
+      bool on = true;
+      for (int v : f) on &= std::abs(grid.points[static_cast<std::size_t>(v)].x() - 5) < 1e-9;
+      std::array<int, 3> key = f;
+      std::sort(key.begin(), key.end());
+      if (!on || !seen.insert(key).second) continue;
+      const auto& P = grid.points;
+      if ((P[static_cast<std::size_t>(f[1])] - P[static_cast<std::size_t>(f[0])]).cross(P[static_cast<std::size_t>(f[2])] - P[static_cast<std::size_t>(f[0])]).x() > 0) std::swap(f[1], f[2]);
+      faces.push_back(f);  // out of the diaphragm (-x), into the rib
+    }
+  nlohmann::json lm;
+  lm["contact"] = faces;
+  lm["rib_base"] = grid.nodes_on(0, 0);
+  lm["missing"] = nlohmann::json::array();
+  const std::string scenario = std::string(kScenario).replace(std::string(kScenario).find("tied_band: 6}"), 13, "tied_band: 6, tied_border: lowest}");
+  const simulation::Scenario sc = simulation::read_scenario(YamlDocument::load_string(scenario, "scenario.yaml"));
+  const simulation::BuiltModel b = simulation::build_model(mesh, {}, lm, sc, "landmarks.json");
+  ASSERT_EQ(b.fe.contacts.size(), 1u);
+  const auto& c = b.fe.contacts[0];
+  EXPECT_EQ(c.slave_faces.size(), 16u);  // 4 x 2 cells, 2 triangles each
+  const auto [slave_nodes, shared] = slave_and_joined_nodes(c);
+  EXPECT_EQ(shared.size(), 6u) << "the lower edge (z = 0) and the row within 6 mm above it (z = 5)";
+  for (int v : shared) EXPECT_LE(b.fe.points[static_cast<std::size_t>(v)].z(), 5 + 1e-9);
+  EXPECT_EQ(slave_nodes.size() - shared.size(), 9u) << "the rows at z = 10, 15, 20 slide";
+  // the default border (nodes on abdomen elements) finds none on this wall: all of it would
+  // slide, and the zone, joined to nothing, is refused
+  try {
+    simulation::build_model(mesh, {}, lm, simulation::read_scenario(YamlDocument::load_string(kScenario, "scenario.yaml")), "landmarks.json");
+    ADD_FAILURE() << "a zone held by nothing accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("attached to no support"), std::string::npos) << e.what();
+  }
+  const std::string bad = std::string(kScenario).replace(std::string(kScenario).find("tied_band: 6}"), 13, "tied_band: 6, tied_border: top}");
+  try {
+    simulation::read_scenario(YamlDocument::load_string(bad, "scenario.yaml"));
+    ADD_FAILURE() << "tied_border: top accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("contacts[0].tied_border"), std::string::npos) << e.what();
+  }
 }
 
 // Pushing the top of the diaphragm layer's free end (x = 0) sideways in y: with the interface
