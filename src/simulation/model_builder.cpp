@@ -171,7 +171,10 @@ BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields
   std::map<std::string, std::size_t> dropped;
   for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
     const auto d = schema::describe(static_cast<std::uint8_t>(mesh.tet_label[e]));
-    const std::string g = d ? schema::material_group(d->tissue) : "none";
+    // a label this build does not know (a model from a newer labels stage) would be left out
+    // as "none" without a word, and the solve would run on a different body
+    if (!d) throw InputError(fmt::format("the model's element {} has label {}, which this pneuma-solve does not know (labels from a newer labels stage?): rebuild, or relabel", e, mesh.tet_label[e]));
+    const std::string g = schema::material_group(d->tissue);
     const auto it = law_of_group.find(g);
     if (!excluded.empty() && excluded[e]) continue;
     if (it == law_of_group.end()) {

@@ -168,6 +168,20 @@ TEST(ContactSplit, TiedBorderLowestJoinsOnlyTheLowerEdgeOfAVerticalInterface) {
   }
 }
 
+// A label this build does not know (from a newer labels stage) is refused by name, not left out
+// of the body without a word.
+TEST(ModelBuilder, AnUnknownLabelIsRefusedByName) {
+  Layers l = layers();
+  l.mesh.tet_label[3] = 250;  // no tissue of the schema
+  const simulation::Scenario sc = simulation::read_scenario(YamlDocument::load_string(kScenario, "scenario.yaml"));
+  try {
+    simulation::build_model(l.mesh, {}, l.landmarks, sc, "landmarks.json");
+    ADD_FAILURE() << "an unknown label accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("label 250"), std::string::npos) << e.what();
+  }
+}
+
 // Pushing the top of the diaphragm layer's free end (x = 0) sideways in y: with the interface
 // split its bottom slides on the rib layer (held only at the insertion, x >= 10), so the push
 // reaches the bottom at x = 5; joined (no contact), the bottom is the rib's and hardly moves.
