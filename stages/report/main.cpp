@@ -178,9 +178,10 @@ std::string budget_section(const std::vector<std::pair<std::string, report::RunB
                      "pressure field); the closure is the time integration's error. The chart draws the terms of 5 % of the work in or more, the rest summed.</p>\n";
   for (const auto& [source, run] : budgets) {
     const auto& last = run.steps.back();
-    body += "<h3>" + escape(run.run.empty() ? source : run.run) + fmt::format(" (t = {:g} s)</h3>\n", last.time_s);
+    const std::string heading = run.run.empty() ? source : run.run;
+    body += "<h3>" + escape(heading) + fmt::format(" (t = {:g} s)</h3>\n", last.time_s);
     body += report::table({"term", "of", "mJ", "share of the work in"}, report::budget_rows(run));
-    render::LineChart chart{.title = "Load budget: " + (run.run.empty() ? source : run.run), .x_label = "time (s)", .y_label = "mJ", .series = {}, .width = 900, .height = 480, .integer_x = false, .bars = false};
+    render::LineChart chart{.title = "Load budget: " + heading, .x_label = "time (s)", .y_label = "mJ", .series = {}, .width = 900, .height = 480, .integer_x = false, .bars = false};
     int colour = 0;
     const auto add = [&](const std::string& name, const std::function<double(const report::BudgetStep&)>& value, bool dashed) {
       render::ChartSeries s{.name = name, .x = {}, .y = {}, .dashed = dashed, .colour = colour++};

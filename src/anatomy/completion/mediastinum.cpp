@@ -11,7 +11,6 @@
 //    mediastinum, the chest wall's inner lining between the pleura and the ribs (and the
 //    intercostal gaps beside the spine, which have no muscle layer).
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -19,42 +18,13 @@
 
 #include "anatomy/completion/completion.h"
 #include "anatomy/completion/volume_ops.h"
+#include "core/convex_hull_2d.h"
 #include "core/distance_transform.h"
 #include "anatomy/label_schema.h"
 
 namespace pneuma::completion {
 
 namespace {
-
-using Point = std::array<long, 2>;  // (i, j) voxel index in a slice
-
-long cross(const Point& o, const Point& a, const Point& b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); }
-
-// Andrew's monotone chain; counter-clockwise in (i, j), without collinear points.
-std::vector<Point> convex_hull(std::vector<Point> p) {
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Point> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-bool inside(const std::vector<Point>& hull, const Point& q) {
-  if (hull.size() < 3) return false;
-  for (std::size_t a = 0; a < hull.size(); ++a)
-    if (cross(hull[a], hull[(a + 1) % hull.size()], q) < 0) return false;
-  return true;
-}
 
 bool bounds_the_cavity(std::uint8_t l) {
   return schema::is_lung(l) || l == schema::kPleuraLeft || l == schema::kPleuraRight || l == schema::kHeart;
@@ -104,7 +74,7 @@ nlohmann::json add_mediastinum(LabelVolume& labels, const CompletionParams& p) {
   }
   for (int k = 0; k <= inlet && p.mediastinum; ++k) {
     // the cavity's outline: the first and last bounding voxel of each row is enough for the hull
-    std::vector<Point> outline;
+    std::vector<Eigen::Vector2d> outline;  // (i, j) voxel indices in the slice
     double vertebra_j = 0;
     std::size_t vertebra_n = 0;
     for (int j = 0; j < g.size[1]; ++j) {
@@ -117,16 +87,16 @@ nlohmann::json add_mediastinum(LabelVolume& labels, const CompletionParams& p) {
         }
         if (schema::is_vertebra(l)) vertebra_j += j, ++vertebra_n;
       }
-      if (first >= 0) outline.push_back({first, j}), outline.push_back({last, j});
+      if (first >= 0) outline.emplace_back(first, j), outline.emplace_back(last, j);
     }
-    const auto hull = convex_hull(std::move(outline));
+    const auto hull = convex_hull_2d(std::move(outline));
     if (hull.size() < 3) continue;
     // +j is dorsal (LPS): nothing dorsal of the vertebrae's centre in this slice
     const double dorsal_limit = vertebra_n ? vertebra_j / static_cast<double>(vertebra_n) : g.size[1];
     for (int j = 0; j < g.size[1] && j <= dorsal_limit; ++j)
       for (int i = 0; i < g.size[0]; ++i) {
         auto& l = labels.data[g.index(i, j, k)];
-        if (l != schema::kSoftTissue || !inside(hull, {i, j})) continue;
+        if (l != schema::kSoftTissue || !inside_convex_polygon(hull, Eigen::Vector2d(i, j))) continue;
         l = schema::kMediastinum;
         ++voxels;
         k_lo = std::min(k_lo, k), k_hi = std::max(k_hi, k);
