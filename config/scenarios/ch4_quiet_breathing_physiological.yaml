@@ -1,7 +1,8 @@
 # The quiet breath with the physiological model parts (issue 28; docs/breathing.md): a compliant
 # abdomen, elastic rib joints, the thesis's activation map times 0.3, a lung of physiological
 # compliance, a heart as soft as passive myocardium, the diaphragm sliding along the rib cage (on
-# the model with its zone of apposition: pipeline step fibres_breathing_apposition). The comments
+# the model with its zone of apposition: pipeline step fibres_breathing_apposition), the muscles'
+# matrix as soft as resting muscle. The comments
 # below the first block are the thesis set-up's, which this changes.
 # Thesis §4.1-4.2: quiet breathing with porous lungs. The inspiratory intercostals (external
 # layer and parasternal) and the diaphragm contract at gamma = 0.3 with the activation alpha(t)
@@ -18,8 +19,15 @@ materials:
   bone: {law: neo_hookean, mu: 569.23, lambda: 853.85}
   cartilage: {law: neo_hookean, mu: 65.38, lambda: 98.08}
   tendon: {law: neo_hookean, mu: 5.18, lambda: 10.05}
-  intercostal_muscle: {law: hill_muscle, c: 0.009348, b: 1.4939, T0: 0.3, force_length: intercostal}
-  diaphragm_muscle: {law: hill_muscle, c: 0.009348, b: 1.4939, T0: 0.3, force_length: diaphragm}
+  # The muscles' passive matrix (eq. 2.12) as soft as resting skeletal muscle: the thesis's
+  # c = 9.348 kPa, b = 1.4939 give an initial shear modulus 2bc = 27.9 kPa, where magnetic
+  # resonance elastography of relaxed muscle in vivo measures 2.7 kPa (thigh, Klatt et al., Phys
+  # Med Biol 2010;55:6445), 3.7 kPa (calf, Kang et al., Key Eng Mater 2007;342-343:901) and
+  # 3.9-6.2 kPa (nine thigh muscles, Chakouch et al., PLoS ONE 2015;10:e0138873). b as the
+  # thesis's; c = 2.058 kPa gives 2bc = 6.15 kPa, the upper end of that range, for at its middle
+  # (4 kPa) Newton stalls at t = 0.64 s (docs/breathing.md gives both).
+  intercostal_muscle: {law: hill_muscle, c: 0.002058, b: 1.4939, T0: 0.3, force_length: intercostal}
+  diaphragm_muscle: {law: hill_muscle, c: 0.002058, b: 1.4939, T0: 0.3, force_length: diaphragm}
   # The thesis gives no parameters for the pleural layer, only that it is incompressible, its
   # hydrostatic pressure the pleural pressure. That holds while its shear stiffness is small
   # against the pleural pressure swing (0.25 kPa): stretched along the chest wall, a stiffer

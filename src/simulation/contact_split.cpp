@@ -34,25 +34,63 @@ bool insertion_side(int label) {
   return g == "abdomen" || g == "soft_tissue";
 }
 
-// The faces between the kept elements of `group` and their kept neighbours of other groups
-// (not of `tied`), each pointing out of the group's element.
-std::vector<std::array<int, 3>> tissue_surface(const BuiltModel& built, const std::string& group, const std::vector<std::string>& tied) {
+bool in(const std::vector<std::string>& groups, const std::string& g) { return std::find(groups.begin(), groups.end(), g) != groups.end(); }
+
+// The faces between the kept elements of the body's groups and their kept neighbours of other
+// groups (not of `tied`), each pointing out of the body's element.
+std::vector<std::array<int, 3>> tissue_surface(const BuiltModel& built, const std::vector<std::string>& body, const std::vector<std::string>& tied) {
   meshing::TetMesh view;
   view.points = built.fe.points;
   view.tets = built.fe.tets;
   const auto neighbours = meshing::face_neighbours(view);
   std::vector<std::array<int, 3>> out;
   for (std::size_t e = 0; e < view.tets.size(); ++e) {
-    if (group_of(built.labels[e]) != group) continue;
+    if (!in(body, group_of(built.labels[e]))) continue;
     for (int f = 0; f < 4; ++f) {
       const int other = neighbours[e][static_cast<std::size_t>(f)];
       if (other < 0) continue;
       const std::string g = group_of(built.labels[static_cast<std::size_t>(other)]);
-      if (g == group || std::find(tied.begin(), tied.end(), g) != tied.end()) continue;
+      if (in(body, g) || in(tied, g)) continue;
       out.push_back(meshing::outward_face(view.tets[e], f));
     }
   }
   return out;
+}
+
+// After a split, the loads, cavities and airway openings resolved on the shared nodes follow the
+// side whose elements they belong to: a face that is now a face of an element only on the copies
+// (the abdomen under a zone of apposition one element thick) takes the copies, and an airway node
+// of a sliding lung, which is no longer on any porous element, its copy.
+void follow_copies(BuiltModel& built, const std::map<int, int>& copy_of) {
+  if (copy_of.empty()) return;
+  auto& fe = built.fe;
+  std::set<std::array<int, 3>> element_faces;
+  for (const auto& t : fe.tets)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      for (int a = 0, k = 0; a < 4; ++a)
+        if (a != skip) f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(a)];
+      element_faces.insert(sorted(f));
+    }
+  auto follow = [&](std::vector<std::array<int, 3>>& triangles) {
+    for (auto& t : triangles) {
+      if (element_faces.count(sorted(t))) continue;
+      std::array<int, 3> moved = t;
+      for (int& v : moved)
+        if (auto it = copy_of.find(v); it != copy_of.end()) v = it->second;
+      if (element_faces.count(sorted(moved))) t = moved;
+    }
+  };
+  for (auto& c : fe.cavities) follow(c.triangles);
+  for (auto& p : fe.pressures) follow(p.triangles);
+  for (auto& o : fe.outlets) {
+    std::vector<char> on_law(fe.points.size(), 0);
+    for (std::size_t e = 0; e < fe.tets.size(); ++e)
+      if (o.law < 0 ? fe.laws[static_cast<std::size_t>(fe.law_of[e])].volumetric == mechanics::Volumetric::Biphasic : fe.law_of[e] == o.law)
+        for (int v : fe.tets[e]) on_law[static_cast<std::size_t>(v)] = 1;
+    for (int& v : o.nodes)
+      if (auto it = copy_of.find(v); it != copy_of.end() && !on_law[static_cast<std::size_t>(v)] && on_law[static_cast<std::size_t>(it->second)]) v = it->second;
+  }
 }
 
 }  // namespace
@@ -60,7 +98,7 @@ std::vector<std::array<int, 3>> tissue_surface(const BuiltModel& built, const st
 void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohmann::json& lm, const ContactSpec& c, const std::vector<int>& new_node,
                    const std::string& src) {
   auto& fe = built.fe;
-  const std::string name = c.set.empty() ? c.tissue : c.set;
+  const std::string name = c.set.empty() ? fmt::format("{}", fmt::join(c.tissue, "+")) : c.set;
   std::vector<std::array<int, 3>> faces;  // the faces on kept nodes, in the built numbering, out of the slave body
   if (!c.tissue.empty()) faces = tissue_surface(built, c.tissue, c.tied_to);
   else if (!lm.contains(c.set) || !lm[c.set].is_array() || lm[c.set].empty() || !lm[c.set][0].is_array())
@@ -86,7 +124,7 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
       if (auto it = owners.find(sorted(f)); it != owners.end()) it->second.push_back(static_cast<int>(e));
     }
   std::set<int> slave_labels;
-  std::set<std::string> sides;  // the material groups on either side of the interface
+  std::set<std::string> sides(c.tissue.begin(), c.tissue.end());  // the material groups on either side of the interface
   std::vector<std::array<int, 3>> interface;
   for (const auto& f : faces) {
     const Eigen::Vector3d& X0 = fe.points[static_cast<std::size_t>(f[0])];
@@ -165,11 +203,14 @@ void split_contact(BuiltModel& built, const meshing::TetMesh& mesh, const nlohma
     fe.points.push_back(fe.points[static_cast<std::size_t>(v)]);
     built.model_node.push_back(built.model_node[static_cast<std::size_t>(v)]);
   }
+  // the slave side's elements take the copies: those behind the set's faces, or every element of
+  // the sliding body, so that its tissues stay joined where they meet at the interface
   for (std::size_t e = 0; e < fe.tets.size(); ++e) {
-    if (!slave_labels.count(built.labels[e])) continue;
+    if (c.tissue.empty() ? !slave_labels.count(built.labels[e]) : !in(c.tissue, group_of(built.labels[e]))) continue;
     for (int& v : fe.tets[e])
       if (auto it = copy_of.find(v); it != copy_of.end()) v = it->second;
   }
+  follow_copies(built, copy_of);
   mechanics::ContactPair pair;
   pair.name = name;
   pair.penalty = c.penalty;

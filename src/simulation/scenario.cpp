@@ -349,13 +349,17 @@ ContactSpec read_contact(const YamlDocument& doc, const YAML::Node& n, std::size
       doc.fail(at, fmt::format("{}.{}: unknown material group '{}' ({})", what, key, g, fmt::join(material_groups(), ", ")));
   };
   if (n["tissue"]) {
-    // the whole surface of one tissue slides, except where it meets the tied_to groups
+    // the whole surface of one tissue, or of a body of several, slides, except where it meets
+    // the tied_to groups
     if (n["set"]) doc.fail(n["set"], what + ": give set or tissue, not both");
-    c.tissue = doc.as_string(n["tissue"], what + ".tissue");
-    group(n["tissue"], c.tissue, "tissue");
+    c.tissue = n["tissue"].IsSequence() ? doc.as_string_list(n["tissue"], what + ".tissue") : std::vector<std::string>{doc.as_string(n["tissue"], what + ".tissue")};
+    if (c.tissue.empty()) doc.fail(n["tissue"], what + ".tissue: name at least one material group");
+    for (const auto& g : c.tissue) group(n["tissue"], g, "tissue");
     if (n["tied_to"])
       for (const std::string& g : doc.as_string_list(n["tied_to"], what + ".tied_to")) {
         group(n["tied_to"], g, "tied_to");
+        if (std::find(c.tissue.begin(), c.tissue.end(), g) != c.tissue.end())
+          doc.fail(n["tied_to"], fmt::format("{}.tied_to: '{}' is in the sliding body (tissue) too", what, g));
         c.tied_to.push_back(g);
       }
   } else {

@@ -100,10 +100,12 @@ struct CirculationSpec {
 // surfaces may part), for slips beyond an element.
 struct ContactSpec {
   std::string set;
-  // instead of a set: the whole surface of this material group slides on its kept neighbours
-  // (e.g. the heart in its pericardium), except where it meets the groups of tied_to (there it
-  // stays joined: the heart hung from the great vessels in the mediastinum)
-  std::string tissue;
+  // instead of a set: the whole surface of these material groups, one body, slides on its kept
+  // neighbours (e.g. the heart in its pericardium; the lungs, their pleural layer and the
+  // diaphragm on the chest wall), except where it meets the groups of tied_to (there it stays
+  // joined: the heart hung from the great vessels in the mediastinum). Every element of the body
+  // takes the split nodes' copies, so that the body's tissues stay joined to one another.
+  std::vector<std::string> tissue;
   std::vector<std::string> tied_to;
   double penalty = 0.05;       // MPa / mm
   double search_radius = 10;   // mm (large sliding)

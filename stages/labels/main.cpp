@@ -33,6 +33,7 @@ CompletionParams to_params(const nlohmann::json& j) {
   p.diaphragm_margin = j["diaphragm_margin"];
   p.diaphragm_sternal_reach = j["diaphragm_sternal_reach"];
   p.diaphragm_apposition_reach = j["diaphragm_apposition_reach"];
+  p.diaphragm_apposition_thickness = j["diaphragm_apposition_thickness"];
   p.central_tendon_fraction = j["central_tendon_fraction"];
   p.crus_reach = j["crus_reach"];
   p.external_thickness = j["external_thickness"];

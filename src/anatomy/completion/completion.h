@@ -22,6 +22,7 @@ struct CompletionParams {
   double diaphragm_margin = 12;         // mm the sheet reaches beyond the lung/heart footprint
   double diaphragm_sternal_reach = 0;   // mm: the sheet is carried from its rim to the costal margin within this distance (0: not; docs/labels.md)
   double diaphragm_apposition_reach = 0;  // mm: the zone of apposition lines the rib cage where a rib or cartilage is this near (0: none; docs/labels.md)
+  double diaphragm_apposition_thickness = 3;  // mm [ANATOMY: 1.7 +- 0.2 at FRC; two voxels, the least a mesh layer resolves]
   double central_tendon_fraction = 0.3; // of the sheet's area [E]
   double crus_reach = 8;                // mm around L1-L3 (right) / L1-L2 (left)
   double external_thickness = 3.0;      // mm [E 2-4]

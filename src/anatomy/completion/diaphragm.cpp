@@ -3,6 +3,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <limits>
 
 #include "anatomy/completion/completion.h"
 #include "anatomy/completion/volume_ops.h"
@@ -47,31 +48,93 @@ std::vector<char> erode2d(const Grid& g, const std::vector<char>& m, double r) {
   return d;
 }
 
-// Voxels inside the rib cage: per axial slice, inside the convex hull of the rib and cartilage
-// voxels within `slab` mm above or below it (a slice alone cuts too few ribs for a hull).
-// What lies outside the ribs (the labels' abdomen reaches between the lower ribs to the skin)
-// is not in the cage.
-std::vector<char> inside_rib_cage(const LabelVolume& labels, const std::function<bool(std::uint8_t)>& is_cage, double slab) {
+// How far each voxel lies inside the rib cage's inner surface (mm; NaN where no wall is found):
+// per axial slice, about the centre of the convex hull of the rib and cartilage voxels within
+// `slab` mm above or below it (a slice alone cuts too few ribs for a steady centre), the wall's
+// inner radius in each direction is the least radius of the slice's own rib and cartilage voxels
+// there; across an interspace (none in the slice, some within twice the slab above and below: an
+// interspace as wide as the intercostal sheets' widest, 30 mm) it runs linearly from the rib above
+// to the rib below. Below the lowest rib or cartilage of a direction,
+// or above the highest, there is no wall. A voxel's depth is the wall's radius less its own: zero
+// or below, it is in the wall or outside it (the labels' abdomen reaches between and around the
+// lower ribs to the skin).
+std::vector<double> depth_inside_rib_cage(const LabelVolume& labels, const std::function<bool(std::uint8_t)>& is_cage, double slab) {
   const Grid& g = labels.grid;
   const int nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  constexpr int kBins = 360;
+  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kNone = std::numeric_limits<double>::infinity();
   std::vector<std::vector<Eigen::Vector2d>> per_slice(static_cast<std::size_t>(nz));
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        if (is_cage(labels.at(i, j, k))) per_slice[static_cast<std::size_t>(k)].emplace_back(i, j);
+        if (is_cage(labels.at(i, j, k))) per_slice[static_cast<std::size_t>(k)].emplace_back(i * g.spacing.x(), j * g.spacing.y());
   const int dk = static_cast<int>(std::ceil(slab / g.spacing.z()));
-  std::vector<char> inside(labels.data.size(), 0);
+  std::vector<Eigen::Vector2d> centre(static_cast<std::size_t>(nz));
+  std::vector<char> has_centre(static_cast<std::size_t>(nz), 0);
   for (int k = 0; k < nz; ++k) {
     std::vector<Eigen::Vector2d> pts;
     for (int q = std::max(0, k - dk); q <= std::min(nz - 1, k + dk); ++q)
       pts.insert(pts.end(), per_slice[static_cast<std::size_t>(q)].begin(), per_slice[static_cast<std::size_t>(q)].end());
     const auto hull = convex_hull_2d(pts);
     if (hull.size() < 3) continue;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        if (inside_convex_polygon(hull, Eigen::Vector2d(i, j))) inside[g.index(i, j, k)] = 1;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& h : hull) c += h / static_cast<double>(hull.size());
+    centre[static_cast<std::size_t>(k)] = c;
+    has_centre[static_cast<std::size_t>(k)] = 1;
   }
-  return inside;
+  auto bin_of = [&](const Eigen::Vector2d& d) {
+    const double a = std::atan2(d.y(), d.x());
+    return std::clamp(static_cast<int>(std::floor((a + kPi) / (2 * kPi) * kBins)), 0, kBins - 1);
+  };
+  // per slice and direction: the least radius of the slice's own cage voxels, about the slice's centre
+  std::vector<std::array<double, kBins>> own(static_cast<std::size_t>(nz));
+  for (int k = 0; k < nz; ++k) {
+    auto& row = own[static_cast<std::size_t>(k)];
+    row.fill(kNone);
+    if (!has_centre[static_cast<std::size_t>(k)]) continue;
+    const Eigen::Vector2d& c = centre[static_cast<std::size_t>(k)];
+    // each voxel covers the directions of its footprint (its half-diagonal seen from the centre)
+    const double half_width = 0.5 * std::hypot(g.spacing.x(), g.spacing.y());
+    for (const auto& q : per_slice[static_cast<std::size_t>(k)]) {
+      const Eigen::Vector2d d = q - c;
+      const double r = d.norm();
+      const int b = bin_of(d);
+      const int spread = static_cast<int>(std::ceil(std::atan2(half_width, std::max(r, half_width)) / (2 * kPi) * kBins));
+      for (int o = -spread; o <= spread; ++o) {
+        auto& x = row[static_cast<std::size_t>((b + o + kBins) % kBins)];
+        x = std::min(x, r);
+      }
+    }
+  }
+  std::vector<double> depth(labels.data.size(), std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < nz; ++k) {
+    if (!has_centre[static_cast<std::size_t>(k)]) continue;
+    std::array<double, kBins> wall;
+    for (int b = 0; b < kBins; ++b) {
+      double r = own[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)];
+      if (r == kNone) {
+        int above = -1, below = -1;
+        for (int q = k + 1; q <= std::min(nz - 1, k + 2 * dk) && above < 0; ++q)
+          if (own[static_cast<std::size_t>(q)][static_cast<std::size_t>(b)] != kNone) above = q;
+        for (int q = k - 1; q >= std::max(0, k - 2 * dk) && below < 0; --q)
+          if (own[static_cast<std::size_t>(q)][static_cast<std::size_t>(b)] != kNone) below = q;
+        if (above >= 0 && below >= 0) {
+          const double t = static_cast<double>(k - below) / (above - below);
+          r = (1 - t) * own[static_cast<std::size_t>(below)][static_cast<std::size_t>(b)] + t * own[static_cast<std::size_t>(above)][static_cast<std::size_t>(b)];
+        }
+      }
+      wall[static_cast<std::size_t>(b)] = r;
+    }
+    const Eigen::Vector2d& c = centre[static_cast<std::size_t>(k)];
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Eigen::Vector2d d = Eigen::Vector2d(i * g.spacing.x(), j * g.spacing.y()) - c;
+        const double r = wall[static_cast<std::size_t>(bin_of(d))];
+        if (r != kNone) depth[g.index(i, j, k)] = r - d.norm();
+      }
+  }
+  return depth;
 }
 
 // The sheet's heights (voxel k, per column) carried from its rim down to its ventral insertion,
@@ -416,27 +479,41 @@ nlohmann::json add_diaphragm_and_abdomen(LabelVolume& labels, const std::vector<
   // diaphragm lines the inner surface of the lower rib cage down to its insertion on the ribs
   // and their cartilages, so that its fibres there run craniocaudally along the wall and their
   // shortening pulls the dome down like a piston (De Troyer & Wilson 2016; ANATOMY.md: about
-  // 30 % of the inner rib-cage area). Here: the abdomen's outer layer, as thick as the sheet,
-  // wherever a rib or a cartilage is within the reach (which spans the interspaces between
-  // them), away from the spine (the crura's side). It ends by itself at the costal margin, below
-  // which the abdomen meets the abdominal wall, not the ribs.
-  std::size_t apposition = 0;
+  // 30 % of the inner rib-cage area). Here: the abdomen's outer layer, diaphragm_apposition_thickness
+  // deep, wherever a rib or a cartilage is within the reach (which spans the interspaces between
+  // them), away from the spine (the crura's side), above the lowest rib or cartilage of its
+  // direction. It ends by itself at the costal margin, below which the abdomen meets the
+  // abdominal wall, not the ribs. The abdomen between and around the lower ribs, out to the skin,
+  // is the wall's first.
+  std::size_t apposition = 0, wall = 0;
   if (p.diaphragm_apposition_reach > 0) {
     const auto is_cage = [](std::uint8_t l) { return schema::is_rib(l) || schema::is_cartilage(l); };
     const auto cage = distance_to_labels(labels, is_cage);
-    const auto outside = distance_to_labels(labels, [](std::uint8_t l) { return l != schema::kAbdomen; });
     const auto spine = distance_to_labels(labels, [](std::uint8_t l) { return schema::is_vertebra(l); });
-    const auto within_cage = inside_rib_cage(labels, is_cage, p.diaphragm_apposition_reach);
+    const auto depth = depth_inside_rib_cage(labels, is_cage, p.diaphragm_apposition_reach);
+    // the abdomen between and around the lower ribs (a voxel or more out from their inner surface)
+    // is the wall's: intercostal and abdominal-wall muscle and fat, not the abdomen's contents. A
+    // voxel of tolerance: an oblique rib's innermost voxel in a direction can lie beside the voxels
+    // that touch its inner face, which must not leave a gap between the rib and the zone
+    const double voxel = g.spacing.maxCoeff();
+    for (std::size_t v = 0; v < labels.data.size(); ++v)
+      if (labels.data[v] == schema::kAbdomen && cage.data[v] <= p.diaphragm_apposition_reach && std::isfinite(depth[v]) && depth[v] <= -voxel) {
+        labels.data[v] = schema::kSoftTissue;
+        ++wall;
+      }
+    // the zone: the abdomen's outer layer, as thick as the zone, along the wall's inner surface
+    const auto outside = distance_to_labels(labels, [](std::uint8_t l) { return l != schema::kAbdomen; });
     for (std::size_t v = 0; v < labels.data.size(); ++v) {
-      if (labels.data[v] != schema::kAbdomen || !within_cage[v]) continue;
-      if (outside.data[v] > p.diaphragm_thickness || cage.data[v] > p.diaphragm_apposition_reach || spine.data[v] <= kAppositionSpineClearance) continue;
+      if (labels.data[v] != schema::kAbdomen || cage.data[v] > p.diaphragm_apposition_reach || !std::isfinite(depth[v])) continue;
+      if (outside.data[v] > p.diaphragm_apposition_thickness || spine.data[v] <= kAppositionSpineClearance) continue;
       labels.data[v] = schema::kDiaphragmApposition;
       ++apposition;
     }
-    abdomen -= apposition;
+    abdomen -= apposition + wall;
   }
   report["built"] = true;
   report["apposition_voxels"] = apposition;
+  report["apposition_wall_voxels"] = wall;
   report["closing_voxels"] = closed;
   report["sheet_columns"] = cols.size();
   report["thickness_voxels"] = thick;

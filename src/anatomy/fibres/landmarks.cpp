@@ -265,9 +265,24 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
       miss(key, "no lung surface at mid-height");
       continue;
     }
-    std::vector<int> set;
-    for (int v : lung_nodes)
-      if ((P[static_cast<std::size_t>(v)] - P[static_cast<std::size_t>(hilum)]).norm() <= p.hilum_radius_mm) set.push_back(v);
+    auto near_hilum = [&] {
+      std::vector<int> set;
+      for (int v : lung_nodes)
+        if ((P[static_cast<std::size_t>(v)] - P[static_cast<std::size_t>(hilum)]).norm() <= p.hilum_radius_mm) set.push_back(v);
+      return set;
+    };
+    std::vector<int> set = near_hilum();
+    if (set.empty() && !surface.empty()) {
+      // the pleural layer's most medial node can lie a coarse lung element away from every lung
+      // node: take the most medial node the layer shares with the lung instead
+      const std::set<int> on_lung(lung_nodes.begin(), lung_nodes.end());
+      hilum = -1;
+      for (int v : surface)
+        if (on_lung.count(v) && std::abs(P[static_cast<std::size_t>(v)].z() - zmid) <= 10 &&
+            (hilum < 0 || side * (P[static_cast<std::size_t>(v)].x() - ctx.axis.centre.x()) < side * (P[static_cast<std::size_t>(hilum)].x() - ctx.axis.centre.x())))
+          hilum = v;
+      if (hilum >= 0) set = near_hilum();
+    }
     if (set.empty()) miss(key, "no lung node near the hilum");
     else out[key] = {{"hilum", node(m, hilum)}, {"nodes", set}};
   }

@@ -203,9 +203,11 @@ TEST(Completion, DiaphragmSheetSeparatesLungFromAbdomen) {
 }
 
 // The zone of apposition: under a dome of lungs a ring of rib voxels encloses the abdomen (and
-// the abdomen also lies outside it, as the labels' abdomen reaches between the lower ribs to the
-// skin), a vertebra stands inside the ring. The zone is the abdomen's outer layer inside the
-// ring, within the reach of a rib, away from the vertebra; none without the option.
+// the abdomen also lies between the ribs and outside them, as the labels' abdomen reaches between
+// the lower ribs to the skin), a vertebra stands inside the ring. The zone is the abdomen's outer
+// layer, as thick as the zone, inside the ribs' inner surface, within the reach of a rib, away
+// from the vertebra, not below the lowest rib; the abdomen between and outside the ribs becomes
+// the wall's soft tissue; none of it without the option.
 TEST(Completion, ZoneOfAppositionLinesTheRibCageInsideOnly) {
   const Grid g = cube_grid(40, 1.5);
   const auto build = [&](double reach) {
@@ -229,26 +231,34 @@ TEST(Completion, ZoneOfAppositionLinesTheRibCageInsideOnly) {
   const auto [off, off_report] = build(0);
   EXPECT_EQ(counts(off)[schema::kDiaphragmApposition], 0u) << "off by default";
   EXPECT_EQ(off_report["apposition_voxels"], 0);
+  EXPECT_EQ(off_report["apposition_wall_voxels"], 0);
   const auto [l, report] = build(6);
   const std::size_t zone = counts(l)[schema::kDiaphragmApposition];
   EXPECT_GT(zone, 200u);
   EXPECT_EQ(report["apposition_voxels"], zone);
+  EXPECT_GT(report["apposition_wall_voxels"].get<std::size_t>(), 0u);
   const auto rib_distance = distance_to_labels(l, [](std::uint8_t x) { return schema::is_rib(x); });
   const auto spine_distance = distance_to_labels(l, [](std::uint8_t x) { return schema::is_vertebra(x); });
   const auto not_zone_or_abdomen = distance_to_labels(l, [](std::uint8_t x) { return x != schema::kAbdomen && x != schema::kDiaphragmApposition; });
-  std::size_t below_ribs = 0;  // more than the reach below the lowest rib
+  std::size_t below_ribs = 0, touching_ribs = 0;
   for (int k = 0; k < 40; ++k)
     for (int j = 0; j < 40; ++j)
       for (int i = 0; i < 40; ++i) {
-        if (l.at(i, j, k) != schema::kDiaphragmApposition) continue;
         const std::size_t v = g.index(i, j, k);
-        EXPECT_LT(std::hypot(i - 20, j - 20), 17.0) << "inside the ribs' outer surface, not outside the ring: " << i << " " << j << " " << k;
+        const double r = std::hypot(i - 20, j - 20);
+        if (l.at(i, j, k) == schema::kAbdomen && k >= 8 && k <= 21 && rib_distance.data[v] <= 6) {
+          EXPECT_LT(r, 16.5) << "abdomen between or outside the ribs (k = 8 to 21; the ring spans r 15 to 17) is the wall's: " << i << " " << j << " " << k;
+        }
+        if (l.at(i, j, k) != schema::kDiaphragmApposition) continue;
+        EXPECT_LT(r, 16.5) << "inside the ribs' inner surface (within a voxel and the half of the radius's rounding), not between or outside them: " << i << " " << j << " " << k;
         EXPECT_LE(rib_distance.data[v], 6.0 + 1e-9);
         EXPECT_GT(spine_distance.data[v], 20.0) << "away from the vertebra";
-        EXPECT_LE(not_zone_or_abdomen.data[v], CompletionParams{}.diaphragm_thickness + 1e-9) << "the abdomen's outer layer, as thick as the sheet";
-        below_ribs += k < 8 - 4;
+        EXPECT_LE(not_zone_or_abdomen.data[v], CompletionParams{}.diaphragm_apposition_thickness + 1e-9) << "the abdomen's outer layer, as thick as the zone";
+        below_ribs += k < 8;
+        touching_ribs += rib_distance.data[v] <= 1.5 + 1e-9;
       }
-  EXPECT_EQ(below_ribs, 0u) << "it ends within the reach (4 voxels) below the lowest rib (k = 8)";
+  EXPECT_EQ(below_ribs, 0u) << "no wall, no zone below the lowest rib (k = 8)";
+  EXPECT_GT(touching_ribs, zone / 4) << "the zone lies on the ribs, not a soft-tissue gap away";
 }
 
 TEST(Completion, IntercostalSheetBridgesTwoRibsInTwoLayers) {

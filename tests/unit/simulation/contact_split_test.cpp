@@ -79,6 +79,17 @@ std::pair<std::set<int>, std::vector<int>> slave_and_joined_nodes(const mechanic
   return {slave_nodes, shared};
 }
 
+// f must throw an Error whose message contains `message`.
+template <class F>
+void expect_refused(F&& f, const std::string& message) {
+  try {
+    f();
+    ADD_FAILURE() << "accepted, though it should be refused with: " << message;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 
 TEST(ContactSplit, SlaveSideGetsItsOwnNodesExceptAtTheInsertion) {
@@ -230,12 +241,7 @@ TEST(ContactSplit, SlidingGroupsChooseTheFaces) {
     return simulation::build_model(l.mesh, {}, l.landmarks, simulation::read_scenario(YamlDocument::load_string(text, "scenario.yaml")), "landmarks.json");
   };
   EXPECT_EQ(build("[diaphragm_muscle]").fe.contacts.at(0).slave_faces.size(), 12u);
-  try {
-    build("[bone]");
-    ADD_FAILURE() << "a contact without faces was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("with the sliding side of bone"), std::string::npos) << e.what();
-  }
+  expect_refused([&] { build("[bone]"); }, "with the sliding side of bone");
 }
 
 // A tissue's whole surface (contacts[].tissue) instead of a face set: the diaphragm layer's
@@ -258,4 +264,90 @@ TEST(ContactSplit, ATissuesSurfaceSplitsLikeItsFaceSetAndTiedToKeepsItJoined) {
   EXPECT_EQ(by_tissue.fe.points.size(), by_set.fe.points.size());
   EXPECT_EQ(by_tissue.fe.contacts[0].twins.size(), by_set.fe.contacts[0].twins.size());
   EXPECT_THROW(build("{tissue: diaphragm_muscle, tied_to: [bone], penalty: 1}"), Error);
+}
+
+// A sliding body of several tissues (contacts[].tissue: [a, b]): the layer on the rib is part
+// diaphragm (x < 10), part pleural layer (x > 10). As one body it slides on the rib as a whole:
+// the nodes where its two tissues meet the rib split off with both, so nothing is tied there.
+// With the diaphragm alone sliding, tied to the pleural layer, that layer is a third tissue at the
+// junction, which stays joined. A group in both the body and tied_to is refused by name.
+TEST(ContactSplit, ASlidingBodyOfTwoTissuesStaysJoinedWhereItsTissuesMeet) {
+  Layers l = layers();
+  for (std::size_t e = 0; e < l.mesh.tets.size(); ++e) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int v : l.mesh.tets[e]) c += l.mesh.points[static_cast<std::size_t>(v)] / 4;
+    if (c.z() > 5 && c.x() > 10) l.mesh.tet_label[e] = schema::kPleuraLeft;  // the abdomen column becomes pleural layer too
+  }
+  // the layer held at its top far edge (x = 20, z = 10), so that it is supported once it slides
+  nlohmann::json edge = nlohmann::json::array();
+  for (std::size_t v = 0; v < l.mesh.points.size(); ++v)
+    if (std::abs(l.mesh.points[v].x() - 20) < 1e-9 && std::abs(l.mesh.points[v].z() - 10) < 1e-9) edge.push_back(v);
+  l.landmarks["layer_edge"] = edge;
+  auto build = [&](const std::string& contact) {
+    std::string text = kScenario;
+    text.replace(text.find("  diaphragm_muscle:"), 0, "  pleura: {law: neo_hookean, mu: 1, lambda: 0}\n");
+    text.replace(text.find("  - {set: rib_base}"), 0, "  - {set: layer_edge}\n");
+    text.replace(text.find("{set: contact, penalty: 1, tied_band: 6}"), 40, contact);
+    return simulation::build_model(l.mesh, {}, l.landmarks, simulation::read_scenario(YamlDocument::load_string(text, "scenario.yaml")), "landmarks.json");
+  };
+  const auto body = build("{tissue: [diaphragm_muscle, pleura], penalty: 1, tied_band: 0}");
+  ASSERT_EQ(body.fe.contacts.size(), 1u);
+  EXPECT_EQ(body.fe.contacts[0].slave_faces.size(), 16u) << "the whole layer's lower face, 4 x 2 cells";
+  EXPECT_TRUE(slave_and_joined_nodes(body.fe.contacts[0]).second.empty()) << "no third tissue, no lower border: all of it slides";
+  EXPECT_EQ(body.fe.points.size(), 45u + 15u);
+  // every element of the body is on the copies: none of the body's elements keeps a rib node
+  std::set<int> rib_nodes;
+  for (std::size_t e = 0; e < body.fe.tets.size(); ++e)
+    if (body.labels[e] == schema::rib(1, 5)) rib_nodes.insert(body.fe.tets[e].begin(), body.fe.tets[e].end());
+  for (std::size_t e = 0; e < body.fe.tets.size(); ++e) {
+    if (body.labels[e] == schema::rib(1, 5)) continue;
+    for (int v : body.fe.tets[e]) EXPECT_FALSE(rib_nodes.count(v)) << "element " << e << " still on rib node " << v;
+  }
+  const auto alone = build("{tissue: diaphragm_muscle, tied_to: [pleura], penalty: 1, tied_band: 5}");
+  const auto joined = slave_and_joined_nodes(alone.fe.contacts.at(0)).second;
+  EXPECT_EQ(joined.size(), 6u) << "the x = 10 nodes, where the pleural layer meets the interface, and the band's x = 5";
+  for (int v : joined) EXPECT_GE(alone.fe.points[static_cast<std::size_t>(v)].x(), 5 - 1e-9);
+  expect_refused([&] { build("{tissue: [diaphragm_muscle, pleura], tied_to: [pleura], penalty: 1}"); }, "contacts[0].tied_to: 'pleura' is in the sliding body");
+}
+
+// A pressure load on the sliding side's outer face (x = 0, the diaphragm's end) shares nodes with
+// the interface: after the split its triangles are on the copies, faces of the diaphragm's
+// elements, not triangles joining the rib's nodes to the diaphragm's.
+TEST(ContactSplit, LoadsOnTheSlidingSideFollowItsCopies) {
+  Layers l = layers();
+  nlohmann::json side = nlohmann::json::array();
+  for (const auto& t : l.grid.tets) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int v : t) c += l.grid.points[static_cast<std::size_t>(v)] / 4;
+    if (c.z() < 5) continue;
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      bool on = true;
+      for (int a = 0, k = 0; a < 4; ++a) {
+        if (a == skip) continue;
+        f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(a)];
+        on &= std::abs(l.grid.points[static_cast<std::size_t>(t[static_cast<std::size_t>(a)])].x()) < 1e-9;
+      }
+      if (on) side.push_back(f);
+    }
+  }
+  ASSERT_EQ(side.size(), 4u);
+  l.landmarks["end_face"] = side;
+  std::string text = kScenario;
+  text += "loads:\n  - {type: pressure, name: end, set: end_face, kpa: 1}\n";
+  const auto b = simulation::build_model(l.mesh, {}, l.landmarks, simulation::read_scenario(YamlDocument::load_string(text, "scenario.yaml")), "landmarks.json");
+  std::set<std::array<int, 3>> element_faces;
+  for (const auto& t : b.fe.tets)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      for (int a = 0, k = 0; a < 4; ++a)
+        if (a != skip) f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(a)];
+      std::sort(f.begin(), f.end());
+      element_faces.insert(f);
+    }
+  ASSERT_EQ(b.fe.pressures.size(), 1u);
+  for (auto f : b.fe.pressures[0].triangles) {
+    std::sort(f.begin(), f.end());
+    EXPECT_TRUE(element_faces.count(f)) << "a loaded triangle that is no element's face: " << f[0] << " " << f[1] << " " << f[2];
+  }
 }
