@@ -7,7 +7,7 @@ const StageSpec& labels_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "labels",
-      .version = "4",
+      .version = "5",  // 4: the mediastinum and the endothoracic lining; 5: the zone of apposition inside the ribs, the abdomen between and around the lower ribs the wall's
       .summary = "import a thorax segmentation into Pneuma's label schema and build what CT cannot see "
                  "(intercostal layers, diaphragm, central tendon, pleural layer, abdomen)",
       .inputs =
