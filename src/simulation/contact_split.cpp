@@ -66,12 +66,7 @@ void follow_copies(BuiltModel& built, const std::map<int, int>& copy_of) {
   auto& fe = built.fe;
   std::set<std::array<int, 3>> element_faces;
   for (const auto& t : fe.tets)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f;
-      for (int a = 0, k = 0; a < 4; ++a)
-        if (a != skip) f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(a)];
-      element_faces.insert(sorted(f));
-    }
+    for (int f = 0; f < 4; ++f) element_faces.insert(sorted(meshing::outward_face(t, f)));
   auto follow = [&](std::vector<std::array<int, 3>>& triangles) {
     for (auto& t : triangles) {
       if (element_faces.count(sorted(t))) continue;
