@@ -82,7 +82,7 @@ pneuma_test(test_meshing
   LIBS pneuma_tissue_mesh pneuma_vtk_io)
 pneuma_test(test_verification
   SOURCES verification/laplace_p1_test.cpp verification/mechanics_verification_test.cpp verification/cooks_membrane_test.cpp verification/thick_sphere_test.cpp
-    verification/biphasic_test.cpp verification/contact_test.cpp verification/compliant_cavity_test.cpp verification/elastic_joint_test.cpp
+    verification/biphasic_test.cpp verification/contact_test.cpp verification/compliant_cavity_test.cpp verification/elastic_joint_test.cpp verification/muscle_pull_test.cpp
   LIBS pneuma_mechanics pneuma_meshing
   LABELS verification)
 target_include_directories(test_verification PRIVATE ${PROJECT_SOURCE_DIR}/src)

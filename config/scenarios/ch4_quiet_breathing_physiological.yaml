@@ -2,7 +2,7 @@
 # abdomen, elastic rib joints, the thesis's activation map times 0.3, a lung of physiological
 # compliance, a heart as soft as passive myocardium, the diaphragm sliding along the rib cage (on
 # the model with its zone of apposition: pipeline step fibres_breathing_apposition), the muscles'
-# matrix as soft as resting muscle. The comments
+# matrix as soft as resting muscle, the scalenes lifting the first ribs. The comments
 # below the first block are the thesis set-up's, which this changes.
 # Thesis §4.1-4.2: quiet breathing with porous lungs. The inspiratory intercostals (external
 # layer and parasternal) and the diaphragm contract at gamma = 0.3 with the activation alpha(t)
@@ -33,7 +33,10 @@ materials:
   # against the pleural pressure swing (0.25 kPa): stretched along the chest wall, a stiffer
   # layer carries a deviatoric normal stress of order mu times the strain besides p (at 10 kPa
   # the reported pressure rose in inspiration). A fluid-like layer: the lung's shear modulus.
-  pleura: {law: neo_hookean, mu: 6.92e-5, lambda: 0, incompressible: mixed}
+  # the physiological lung's (below): at the thesis lung's 6.92e-5 the layer's nodes moved along
+  # the chest wall against ~2e-4 N/mm each, and Newton stalled on those near-mechanisms once the
+  # muscles' matrix was soft (docs/breathing.md)
+  pleura: {law: neo_hookean, mu: 4.29e-4, lambda: 0, incompressible: mixed}
   # Thesis §4.1.2: mu, lambda as printed; the permeability printed as 9.0e-5 "mm^2/(s MPa)" is
   # read as 9.0e-5 m^4/(N s) = 9.0e7 mm^4/(N s): at the printed value in mm the lung could not
   # breathe (docs/breathing.md gives the numbers).
@@ -78,6 +81,16 @@ loads:
   # more supine (Konno & Mead 1968), and the two in parallel make the chest wall's 0.2 L/cmH2O
   # (Guyton & Hall; West). docs/breathing.md shows the breath's sensitivity to it.
   - {type: cavity, name: abdomen, tissue: abdomen, compliance: 0.1}
+  # The scalenes lift each first rib from the cervical spine, above the model (landmarks
+  # scalene_insertion_*: the first rib's lateral third; scalene_origin_*: C5's anterior tubercle,
+  # placed from T1 [estimate]). In humans they contract in every quiet inspiration, with the
+  # parasternals' time course; without them the upper rib cage moves inward (De Troyer &
+  # Estenne, J Appl Physiol 1984;57:899), and the thesis names these cervical accessory muscles
+  # as what its upper ribs lacked (§3.3.3). 36 N a side: T0 x the thesis's level (0.3 MPa x 0.3)
+  # over 4 cm^2 for the three scalenes [estimate: no cross-section from a source yet];
+  # docs/breathing.md gives the breath at 18 and 54 N.
+  - {type: pull, name: scalenes_left, set: scalene_insertion_left, newton: 36, toward: scalene_origin_left, curve: {breathing: albanese, period: 5, inspiration: 1.875}}
+  - {type: pull, name: scalenes_right, set: scalene_insertion_right, newton: 36, toward: scalene_origin_right, curve: {breathing: albanese, period: 5, inspiration: 1.875}}
 airways:
   - {set: airway_opening_left}
   - {set: airway_opening_right}

@@ -44,8 +44,14 @@ class Checker {
     if (!j.is_array() || j.size() != 3) fail(path, "must be a triangle of three node ids");
     node_set(j, path);
   }
+  // a point of the mesh, or one outside it ({"position": [x, y, z], "outside_model": true}: a
+  // muscle's origin above the model)
   void point(const json& j, const std::string& path) const {
     object(j, path);
+    if (j.value("outside_model", false) && j.contains("position") && !j.contains("node")) {
+      vec3(j["position"], path + ".position");
+      return;
+    }
     if (!j.contains("node") || !j.contains("position")) fail(path, "must be a point {\"node\": id, \"position\": [x, y, z]}");
     node(j["node"], path + ".node");
     vec3(j["position"], path + ".position");

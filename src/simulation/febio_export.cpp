@@ -142,6 +142,7 @@ FebioDeck export_febio(const FeModel& m, const TimeSettings& time, const NewtonS
   if (!m.contacts.empty()) notes.insert("contact pairs left out: the split interfaces are free surfaces in the deck");
   if (!m.cavities.empty()) notes.insert("compliant cavities (the abdomen) left out: their surfaces are free in the deck");
   if (!m.joints.empty()) notes.insert("elastic rib joints left out: the ribs' joint nodes are free in the deck (not held: the deck's ribs hang on their cartilages)");
+  if (!m.pulls.empty()) notes.insert("muscle pulls (the scalenes) left out: their insertions are free in the deck");
 
   std::string mesh = "  <Mesh>\n    <Nodes name=\"all_nodes\">\n";
   for (std::size_t v = 0; v < m.points.size(); ++v) mesh += fmt::format("      <node id=\"{}\">{}</node>\n", v + 1, vec(m.points[v]));

@@ -149,6 +149,22 @@ std::vector<int> landmark_nodes(const nlohmann::json& lm, const std::string& set
 
 namespace {
 
+// a pull's origin: its coordinates, or the position of a landmark point (one outside the model,
+// such as scalene_origin_left, has a position and no node)
+Eigen::Vector3d pull_origin(const nlohmann::json& lm, const LoadSpec& l, const std::string& src) {
+  if (l.toward_landmark.empty()) return l.toward;
+  const nlohmann::json* j = find_set(lm, l.toward_landmark);
+  if (!j) {
+    for (const auto& m : lm.value("missing", nlohmann::json::array()))
+      if (m.value("landmark", "") == l.toward_landmark) throw InputError(fmt::format("{}: pull '{}': landmark '{}' is missing from this model: {}", src, l.name, l.toward_landmark, m.value("why", "")));
+    throw InputError(fmt::format("{}: pull '{}': no landmark '{}'", src, l.name, l.toward_landmark));
+  }
+  if (!j->is_object() || !j->contains("position") || !(*j)["position"].is_array() || (*j)["position"].size() != 3)
+    throw InputError(fmt::format("{}: pull '{}': landmark '{}' is not a point with a position", src, l.name, l.toward_landmark));
+  const auto& p = (*j)["position"];
+  return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+}
+
 BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields, const nlohmann::json& lm, const Scenario& sc, const std::string& src,
                       const std::vector<char>& excluded) {
   BuiltModel out;
@@ -266,6 +282,10 @@ BuiltModel build_once(const meshing::TetMesh& mesh, const io::CellFields& fields
   for (const auto& l : sc.loads) {
     if (l.kind == LoadSpec::Kind::Force) {
       fe.forces.push_back({l.name, local_nodes(l.set, "load"), l.force, l.curve});
+      continue;
+    }
+    if (l.kind == LoadSpec::Kind::Pull) {
+      fe.pulls.push_back({l.name, local_nodes(l.set, "load"), pull_origin(lm, l, src), l.pull, l.curve});
       continue;
     }
     const char* kind = l.kind == LoadSpec::Kind::Cavity ? "cavity" : "pressure load";

@@ -254,6 +254,18 @@ LoadSpec read_load(const YamlDocument& doc, const YAML::Node& n, std::size_t ind
     const YAML::Node f = doc.required(n, "newton", what);
     if (!f.IsSequence() || f.size() != 3) doc.fail(f, what + ".newton is the total force [x, y, z] in N");
     for (int i = 0; i < 3; ++i) l.force(i) = doc.as_number(f[static_cast<std::size_t>(i)], what + ".newton");
+  } else if (type == "pull") {
+    doc.allow_keys(n, {"type", "name", "set", "newton", "toward", "curve"}, what);
+    l.kind = LoadSpec::Kind::Pull;
+    l.pull = doc.as_number(doc.required(n, "newton", what), what + ".newton");
+    if (!(l.pull > 0 && std::isfinite(l.pull))) doc.fail(n["newton"], what + ".newton must be a positive number: the muscle's total force in N");
+    const YAML::Node o = doc.required(n, "toward", what);
+    if (o.IsScalar()) {
+      l.toward_landmark = doc.as_string(o, what + ".toward");
+    } else {
+      if (!o.IsSequence() || o.size() != 3) doc.fail(o, what + ".toward is the muscle's origin: a landmark point or [x, y, z] in mm");
+      for (int i = 0; i < 3; ++i) l.toward(i) = doc.as_number(o[static_cast<std::size_t>(i)], what + ".toward");
+    }
   } else if (type == "cavity") {
     doc.allow_keys(n, {"type", "name", "set", "tissue", "compliance"}, what);
     l.kind = LoadSpec::Kind::Cavity;
@@ -261,7 +273,7 @@ LoadSpec read_load(const YamlDocument& doc, const YAML::Node& n, std::size_t ind
     if (!(c > 0 && std::isfinite(c))) doc.fail(n["compliance"], what + ".compliance must be a positive number (L/cmH2O)");
     l.compliance = c * 1e6 / kCmH2OInMPa;  // mm^3 / MPa
   } else {
-    doc.fail(n["type"], what + ".type must be pressure, force or cavity, not '" + type + "'");
+    doc.fail(n["type"], what + ".type must be pressure, force, pull or cavity, not '" + type + "'");
   }
   l.curve = n["curve"] ? read_curve(doc, n["curve"], what + ".curve") : Curve::ramp(0, 1, 0, 1);
   return l;

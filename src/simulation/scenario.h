@@ -44,15 +44,20 @@ struct MuscleSpec {
   bool craniocaudal = false;     // fibres replaced by the craniocaudal direction (thesis §2.2.2)
 };
 
-// pressure: a prescribed pressure on a face set; force: a total force on a node set; cavity: a
-// compliant liquid-filled compartment behind a face set (the abdomen under the diaphragm) whose
-// pressure follows the volume the faces push into it (mechanics::CompliantCavity).
+// pressure: a prescribed pressure on a face set; force: a total force on a node set; pull: a
+// muscle pulling a node set toward its origin outside the model (mechanics::MusclePull: the
+// scalenes on the first ribs); cavity: a compliant liquid-filled compartment behind a face set
+// (the abdomen under the diaphragm) whose pressure follows the volume the faces push into it
+// (mechanics::CompliantCavity).
 struct LoadSpec {
-  enum class Kind { Pressure, Force, Cavity } kind = Kind::Pressure;
+  enum class Kind { Pressure, Force, Pull, Cavity } kind = Kind::Pressure;
   std::string name;
   std::string set;
   double pressure = 0;                                  // MPa (pressure)
   Eigen::Vector3d force = Eigen::Vector3d::Zero();      // N, total (force)
+  double pull = 0;                                      // N, total (pull)
+  std::string toward_landmark;                          // pull: the origin, a landmark point's position, or
+  Eigen::Vector3d toward = Eigen::Vector3d::Zero();     //   these coordinates (mm, the model's frame)
   double compliance = 0;                                // mm^3 / MPa (cavity; the YAML gives L / cmH2O)
   std::string tissue;                                   // cavity: instead of a set, where the kept tissues meet this (left-out) material group
   mechanics::Curve curve;

@@ -299,7 +299,8 @@ TEST_F(FibresPhantom, EveryLandmarkIsFoundAndRibNeckAxesMatchThePhantom) {
   const auto& lm = model_->landmarks;
   EXPECT_TRUE(lm["missing"].empty()) << lm["missing"].dump();
   for (const char* key : {"point_a", "ribs", "diaphragm", "airway_opening_left", "airway_opening_right", "sternal_loading",
-                          "fixed_vertebral", "lower_diaphragm_surface", "inner_thorax_surface", "contact"})
+                          "fixed_vertebral", "lower_diaphragm_surface", "inner_thorax_surface", "contact", "scalene_insertion_left",
+                          "scalene_insertion_right", "scalene_origin_left", "scalene_origin_right"})
     EXPECT_TRUE(lm.contains(key)) << key;
   ASSERT_EQ(lm["ribs"].size(), 24u);
   const auto truth = nlohmann::json::parse(
@@ -327,6 +328,40 @@ TEST_F(FibresPhantom, EveryLandmarkIsFoundAndRibNeckAxesMatchThePhantom) {
   const auto& apex = lm["diaphragm"]["right_dome_apex"]["position"];
   const auto& apex_true = gt["diaphragm"]["right_dome_apex"];
   EXPECT_NEAR(apex[2].get<double>(), apex_true[2].get<double>(), 6.0);
+}
+
+// The scalenes (docs/breathing.md): each side's insertion is the first rib's lateral third, and
+// their origin lies above T1, medial of the insertion: the pull on the first rib is cranial.
+TEST_F(FibresPhantom, TheScalenesPullEachFirstRibsLateralThirdTowardTheNeck) {
+  const auto& m = *mesh_;
+  const auto& lm = model_->landmarks;
+  double t1_top = -1e300;
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    if (m.tet_label[t] == schema::vertebra(1))
+      for (int v : m.tets[t]) t1_top = std::max(t1_top, m.points[static_cast<std::size_t>(v)].z());
+  ASSERT_GT(t1_top, -1e300) << "the phantom has no T1";
+  for (int side : {+1, -1}) {
+    const std::string name = side > 0 ? "left" : "right";
+    std::vector<char> on_rib(m.points.size(), 0);
+    for (std::size_t t = 0; t < m.tets.size(); ++t)
+      if (m.tet_label[t] == schema::rib(side, 1))
+        for (int v : m.tets[t]) on_rib[static_cast<std::size_t>(v)] = 1;
+    const auto& insertion = lm["scalene_insertion_" + name];
+    ASSERT_GT(insertion.size(), 5u) << name;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& v : insertion) {
+      ASSERT_TRUE(on_rib[v.get<std::size_t>()]) << name << ": node " << v << " is not on the first rib";
+      c += m.points[v.get<std::size_t>()] / static_cast<double>(insertion.size());
+    }
+    const auto& o = lm["scalene_origin_" + name];
+    ASSERT_TRUE(o["outside_model"].get<bool>());
+    const Eigen::Vector3d origin(o["position"][0], o["position"][1], o["position"][2]);
+    EXPECT_GT(origin.z(), t1_top) << name;
+    EXPECT_LT(side * origin.x(), side * c.x()) << name << ": the origin is medial of the insertion";
+    const Eigen::Vector3d e = (origin - c).normalized();
+    std::cout << "scalene " << name << ": " << insertion.size() << " insertion nodes, pull direction " << e.transpose() << "\n";
+    EXPECT_GT(e.z(), 0.7) << name << ": the pull lifts the rib";
+  }
 }
 
 // The CPR force acts on the sternum itself over its lower half (thesis §5.1.2), not on the skin

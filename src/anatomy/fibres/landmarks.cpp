@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -69,6 +70,47 @@ RibVoxels rib_voxels(const LabelVolume& l) {
           r.contacts[id].push_back(g.point(i, j, k));
       }
   return r;
+}
+
+// The scalenes, which lift the first ribs from the cervical spine (thesis §3.3.3 names these
+// cervical accessory muscles as what its model left out; they contract in every quiet
+// inspiration, De Troyer & Estenne, J Appl Physiol 1984;57:899): on each side their insertion,
+// the first rib's lateral third (kScaleneInsertionFraction of the rib's reach from the midline
+// and beyond: the scalene tubercle and the middle scalene's impression lie on the shaft's middle,
+// its most lateral curve), and their origin above the model, the anterior tubercles of the
+// cervical transverse processes, placed from T1 [estimate: C5's, 2.5 levels of 18 mm above T1's
+// top, 27 mm from the midline, 10 mm dorsal of T1's front]. The scenario's pulls take the one
+// toward the other (docs/breathing.md).
+constexpr double kScaleneInsertionFraction = 2.0 / 3.0;
+constexpr double kScaleneOriginAboveT1 = 45, kScaleneOriginLateral = 27, kScaleneOriginDorsalOfT1Front = 10;  // mm [estimate]
+
+void add_scalene_landmarks(const MeshContext& ctx, json& out, const std::function<void(const std::string&, const std::string&)>& miss) {
+  const auto& P = ctx.mesh.points;
+  const auto t1 = ctx.nodes_of([](int l) { return l == schema::vertebra(1); });
+  for (int side : {+1, -1}) {
+    const std::string name = side > 0 ? "left" : "right";
+    const auto rib = ctx.nodes_of([&](int l) { return l == schema::rib(side, 1); });
+    if (rib.empty() || t1.empty()) {
+      const std::string why = rib.empty() ? "no first rib on this side" : "no T1 vertebra to place the cervical origin from";
+      miss("scalene_insertion_" + name, why);
+      miss("scalene_origin_" + name, why);
+      continue;
+    }
+    auto reach = [&](int v) { return side * (P[static_cast<std::size_t>(v)].x() - ctx.axis.centre.x()); };
+    double widest = 0;
+    for (int v : rib) widest = std::max(widest, reach(v));
+    std::vector<int> insertion;
+    for (int v : rib)
+      if (reach(v) >= kScaleneInsertionFraction * widest) insertion.push_back(v);
+    out["scalene_insertion_" + name] = insertion;
+    double top = P[static_cast<std::size_t>(t1.front())].z(), front = P[static_cast<std::size_t>(t1.front())].y();
+    for (int v : t1) {
+      top = std::max(top, P[static_cast<std::size_t>(v)].z());
+      front = std::min(front, P[static_cast<std::size_t>(v)].y());  // LPS: ventral is -y
+    }
+    const Eigen::Vector3d origin(ctx.axis.centre.x() + side * kScaleneOriginLateral, front + kScaleneOriginDorsalOfT1Front, top + kScaleneOriginAboveT1);
+    out["scalene_origin_" + name] = {{"position", vec(origin)}, {"outside_model", true}};
+  }
 }
 
 }  // namespace
@@ -344,6 +386,7 @@ json find_landmarks(const MeshContext& ctx, const FibreParams& p, const LabelVol
   face_set("inner_thorax_surface", [](int a, int b) { return is(b, T::Pleura) && !is(a, T::Lung) && !is(a, T::Pleura); },
            "no pleural layer");
   face_set("contact", [](int a, int b) { return diaphragm(a) && chest_wall(b); }, "the diaphragm touches no chest wall");
+  add_scalene_landmarks(ctx, out, miss);
   out["missing"] = missing;
   return out;
 }

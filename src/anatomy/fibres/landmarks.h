@@ -22,6 +22,9 @@
 // the medium on the other side (abdominal pressure on the diaphragm, pleural pressure on the
 // chest wall).
 //   contact                    diaphragm | chest-wall triangles (zone of apposition), both sides
+//   scalene_insertion_{left,right}  the first rib's lateral third (the scalenes' insertion)
+//   scalene_origin_{left,right}     their origin above the model, placed from T1 (a point outside
+//                              the model: a position, "outside_model": true, no node)
 #include <nlohmann/json.hpp>
 
 #include "anatomy/fibres/fibre_model.h"

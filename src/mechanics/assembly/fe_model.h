@@ -38,6 +38,17 @@ struct NodalForce {
   Curve scale;
 };
 
+// A muscle pulling on a set of nodes from an origin outside the model (loads/muscle_pull.h):
+// `newton` (N) times the curve, shared equally by the nodes, each share toward `origin` (mm)
+// from the node's current position. The scalenes on the first ribs (docs/breathing.md).
+struct MusclePull {
+  std::string name;
+  std::vector<int> nodes;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double newton = 0;
+  Curve scale;
+};
+
 // A pressure (MPa) on triangles (node ids; the pressure pushes against the triangle's normal,
 // (x1 - x0) x (x2 - x0)), following the deformed surface, scaled by a curve.
 struct SurfacePressure {
@@ -153,6 +164,7 @@ struct FeModel {
   std::vector<double> gamma;                 // per element activation level 0..1
   std::vector<FixedSupport> supports;
   std::vector<NodalForce> forces;
+  std::vector<MusclePull> pulls;
   std::vector<SurfacePressure> pressures;
   std::vector<SurfaceTraction> tractions;
   std::vector<FluidOutlet> outlets;

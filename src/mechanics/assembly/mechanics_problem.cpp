@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "mechanics/loads/muscle_pull.h"
 #include "mechanics/physics/cross_matrix.h"
 
 namespace pneuma::mechanics {
@@ -582,6 +583,7 @@ AssemblyReport MechanicsProblem::assemble(const MechanicsState& s, const StepTim
       for (int c = 0; c < 3; ++c)
         if (const int row = u_free_[3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(c)]; row >= 0) R(row) -= per_node(c);
   }
+  assemble_pulls(s, t, R, K);
   for (const auto& tr : model_.tractions) {
     const Eigen::Vector3d traction = tr.traction * tr.scale(t);
     for (const auto& tri : tr.triangles) {
@@ -632,6 +634,26 @@ AssemblyReport MechanicsProblem::assemble(const MechanicsState& s, const StepTim
   rep.residual_p_norm = std::sqrt(rp);
   if (!std::isfinite(ru + rp)) rep.valid = false;
   return rep;
+}
+
+// each pull's share on each of its nodes toward its origin; the tangent, -d f / d x, on the
+// node's own 3 x 3 block (R = f_int - f_ext)
+void MechanicsProblem::assemble_pulls(const MechanicsState& s, double t, Eigen::VectorXd& R, SparseMatrix* K) const {
+  for (const auto& pull : model_.pulls) {
+    const double share = pull.newton * pull.scale(t) / static_cast<double>(std::max<std::size_t>(1, pull.nodes.size()));
+    if (share == 0) continue;
+    for (int v : pull.nodes) {
+      const PullOnNode f = pull_toward(current(v, s), pull.origin, share);
+      for (int a = 0; a < 3; ++a) {
+        const int row = u_free_[3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(a)];
+        if (row < 0) continue;
+        R(row) -= f.force(a);
+        if (!K) continue;
+        for (int b = 0; b < 3; ++b)
+          if (const int col = u_free_[3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(b)]; col >= 0) add_entry(*K, row, col, f.stiffness(a, b));
+      }
+    }
+  }
 }
 
 void MechanicsProblem::apply(MechanicsState& s, const Eigen::VectorXd& dx, double step) const {
@@ -798,6 +820,13 @@ std::vector<ExternalLoad> MechanicsProblem::external_loads(const MechanicsState&
     ExternalLoad l{"force", f.name, Eigen::VectorXd::Zero(n)};
     const Eigen::Vector3d per_node = f.total * f.scale(t) / static_cast<double>(std::max<std::size_t>(1, f.nodes.size()));
     for (int v : f.nodes) l.force.segment<3>(3 * v) += per_node;
+    out.push_back(std::move(l));
+  }
+  for (const auto& pull : model_.pulls) {
+    ExternalLoad l{"pull", pull.name, Eigen::VectorXd::Zero(n)};
+    const double share = pull.newton * pull.scale(t) / static_cast<double>(std::max<std::size_t>(1, pull.nodes.size()));
+    if (share != 0)
+      for (int v : pull.nodes) l.force.segment<3>(3 * v) += pull_toward(current(v, s), pull.origin, share).force;
     out.push_back(std::move(l));
   }
   for (const auto& tr : model_.tractions) {

@@ -98,8 +98,8 @@ class MechanicsProblem {
 
   ElementFields element_fields(const MechanicsState& s, double t) const;
 
-  // every external load's nodal forces at s and time t: the nodal forces, tractions, prescribed
-  // pressures and compliant cavities, in that order (the assembly's f_ext, load by load)
+  // every external load's nodal forces at s and time t: the nodal forces, muscle pulls, tractions,
+  // prescribed pressures and compliant cavities, in that order (the assembly's f_ext, load by load)
   std::vector<ExternalLoad> external_loads(const MechanicsState& s, double t) const;
 
   // the reaction force (N) the supports of `support` carry at s (the internal force summed over its nodes)
@@ -185,6 +185,7 @@ class MechanicsProblem {
   std::vector<DisplacedVolume> cavity_volume_;
   std::vector<Eigen::MatrixXd> joint_stiffness_;  // per joint, on its patch's relative displacements
   void assemble_joints(const MechanicsState& s, Eigen::VectorXd& R, SparseMatrix* K) const;
+  void assemble_pulls(const MechanicsState& s, double t, Eigen::VectorXd& R, SparseMatrix* K) const;
   // joint `index`'s patch displacements relative to its twins, d_i = u_i - u_twin,i (3 per node)
   Eigen::VectorXd joint_relative_displacement(const MechanicsState& s, int index) const;
   void assemble_cavities(const MechanicsState& s, Eigen::VectorXd& R, SparseMatrix* K) const;

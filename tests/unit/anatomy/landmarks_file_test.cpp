@@ -14,7 +14,8 @@ const char* kGood = R"({"frame": "LPS, mm", "notes": ["n"], "missing": [{"landma
            "lateral_extreme": {"node": 1, "position": [1, 0, 0]}, "neck_axis": [1, 0, 0], "head_at_vertebra": true}],
  "diaphragm": {"right_dome_apex": {"node": 2, "position": [0, 0, 1]}, "lines": {"L1": {"x": 5, "y": 5}}, "plane_Z_x": 5},
  "airway_opening_left": {"nodes": [2, 3], "hilum": {"node": 2, "position": [0, 0, 1]}},
- "fixed_vertebral": [0, 1], "contact": [[0, 1, 3], [1, 2, 3]], "empty_set": []})";
+ "fixed_vertebral": [0, 1], "contact": [[0, 1, 3], [1, 2, 3]], "empty_set": [],
+ "scalene_origin_left": {"position": [30, 0, 50], "outside_model": true}})";
 
 // The message for `good` with one JSON-pointer value replaced.
 std::string problem(const std::string& pointer, const nlohmann::json& value) {
@@ -46,6 +47,11 @@ TEST(LandmarksFile, NamesTheFileAndThePathOfAWrongValue) {
   EXPECT_EQ(problem("/missing/0/why", 3), "model/landmarks.json: missing[0].why: must be a string");
   EXPECT_EQ(problem("/point_a", 5), "model/landmarks.json: point_a: is not a point, a node set or a face set");
   EXPECT_EQ(problem("/ribs/0/colour", "red"), "model/landmarks.json: ribs[0].colour: is not a rib entry");
+  // a point outside the model (a muscle's origin) has a position and no node, and says so
+  EXPECT_EQ(problem("/scalene_origin_left", nlohmann::json{{"position", {30, 0, 50}}}),
+            "model/landmarks.json: scalene_origin_left: must be a point {\"node\": id, \"position\": [x, y, z]}");
+  EXPECT_EQ(problem("/scalene_origin_left/position", nlohmann::json::array({30, 0})),
+            "model/landmarks.json: scalene_origin_left.position: must be three numbers [x, y, z]");
 }
 
 TEST(LandmarksFile, RefusesTextThatIsNotALandmarksObject) {

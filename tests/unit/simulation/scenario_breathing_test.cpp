@@ -119,3 +119,33 @@ TEST(ScenarioBreathing, ContactSlidingIsSmallOrLarge) {
     EXPECT_NE(std::string(e.what()).find("small"), std::string::npos) << e.what();
   }
 }
+
+// loads: a pull (a muscle from an origin outside the model: the scalenes) takes its total force
+// in N and its origin as a landmark point or coordinates; a force that is not positive, or an
+// origin that is neither, is refused with its line.
+TEST(ScenarioBreathing, APullTakesItsForceAndItsOrigin) {
+  auto read = [](const std::string& load) {
+    return simulation::read_scenario(YamlDocument::load_string(std::string(kText) + "loads:\n  - " + load + "\n", "scenario.yaml"));
+  };
+  const auto named = read("{type: pull, name: scalene_left, set: scalene_insertion_left, newton: 12, toward: scalene_origin_left, curve: {breathing: albanese, period: 5, inspiration: 1.875}}");
+  ASSERT_EQ(named.loads.size(), 1u);
+  const auto& l = named.loads[0];
+  EXPECT_EQ(l.kind, simulation::LoadSpec::Kind::Pull);
+  EXPECT_EQ(l.name, "scalene_left");
+  EXPECT_EQ(l.set, "scalene_insertion_left");
+  EXPECT_DOUBLE_EQ(l.pull, 12);
+  EXPECT_EQ(l.toward_landmark, "scalene_origin_left");
+  EXPECT_NEAR(l.curve(1.875), 1, 1e-9);
+  const auto at = read("{type: pull, set: s, newton: 3, toward: [1, -2, 40]}");
+  EXPECT_TRUE(at.loads[0].toward_landmark.empty());
+  EXPECT_EQ(at.loads[0].toward, Eigen::Vector3d(1, -2, 40));
+  for (const std::string bad : {"{type: pull, set: s, newton: -3, toward: [1, 2, 3]}", "{type: pull, set: s, newton: 3, toward: [1, 2]}",
+                                "{type: pull, set: s, newton: 3}"}) {
+    try {
+      read(bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("scenario.yaml:10"), std::string::npos) << e.what();
+    }
+  }
+}
