@@ -86,7 +86,7 @@ loads:
   # placed from T1 [estimate]). In humans they contract in every quiet inspiration, with the
   # parasternals' time course; without them the upper rib cage moves inward (De Troyer &
   # Estenne, J Appl Physiol 1984;57:899), and the thesis names these cervical accessory muscles
-  # as what its upper ribs lacked (§3.3.3). 36 N a side: T0 x the thesis's level (0.3 MPa x 0.3)
+  # as what its upper ribs lacked (§3.3.1). 36 N a side: T0 x the thesis's level (0.3 MPa x 0.3)
   # over 4 cm^2 for the three scalenes [estimate: no cross-section from a source yet];
   # docs/breathing.md gives the breath at 18 and 54 N.
   - {type: pull, name: scalenes_left, set: scalene_insertion_left, newton: 36, toward: scalene_origin_left, curve: {breathing: albanese, period: 5, inspiration: 1.875}}

@@ -72,7 +72,7 @@ RibVoxels rib_voxels(const LabelVolume& l) {
   return r;
 }
 
-// The scalenes, which lift the first ribs from the cervical spine (thesis §3.3.3 names these
+// The scalenes, which lift the first ribs from the cervical spine (thesis §3.3.1 names these
 // cervical accessory muscles as what its model left out; they contract in every quiet
 // inspiration, De Troyer & Estenne, J Appl Physiol 1984;57:899): on each side their insertion,
 // the first rib's lateral third (kScaleneInsertionFraction of the rib's reach from the midline
