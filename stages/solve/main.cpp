@@ -74,7 +74,8 @@ double largest_nodal_displacement(const MechanicsState& s) {
   return umax;
 }
 
-// The bones and cartilages at rest and at the step of the largest displacement (a compression's
+// The bones and cartilages (and a breathing model's diaphragm with the spine) at rest and at the
+// step of the largest displacement (a compression's
 // peak, the end of inspiration: the end of a cycle is back at rest), displacements amplified so
 // the largest reads as 10 mm (true scale when it is larger): the motion a number table hides.
 // `time` names the step.
@@ -98,6 +99,20 @@ void write_pictures(const simulation::BuiltModel& built, const MechanicsProblem&
   for (std::size_t v = 0; v < deformed.size(); ++v) deformed[v] += k * s.u.segment<3>(3 * static_cast<Eigen::Index>(v));
   render::render_mesh_surfaces({deformed, m.tets, m.tet_label, m.triangles, m.triangle_labels}, show, palette,
                                {{front, dir / fmt::format("deformed_t{:g}s_x{:.0f}_front.png", time, k)}, {left, dir / fmt::format("deformed_t{:g}s_x{:.0f}_left.png", time, k)}});
+  // a breathing model's diaphragm and spine, at rest and deformed alike: the domes' descent,
+  // which the rib cage hides in the pictures above
+  const auto diaphragm = [](int l) {
+    const auto d = schema::describe(static_cast<std::uint8_t>(l));
+    return d && (d->tissue == schema::Tissue::DiaphragmCostal || d->tissue == schema::Tissue::DiaphragmCrural || d->tissue == schema::Tissue::CentralTendon);
+  };
+  if (std::any_of(m.tet_label.begin(), m.tet_label.end(), diaphragm)) {
+    const auto show_diaphragm = [&](int l) { return diaphragm(l) || schema::is_vertebra(static_cast<std::uint8_t>(l)); };
+    render::render_mesh_surfaces({m.points, m.tets, m.tet_label, m.triangles, m.triangle_labels}, show_diaphragm, palette,
+                                 {{front, dir / "diaphragm_rest_front.png"}, {left, dir / "diaphragm_rest_left.png"}});
+    render::render_mesh_surfaces({deformed, m.tets, m.tet_label, m.triangles, m.triangle_labels}, show_diaphragm, palette,
+                                 {{front, dir / fmt::format("diaphragm_deformed_t{:g}s_x{:.0f}_front.png", time, k)},
+                                  {left, dir / fmt::format("diaphragm_deformed_t{:g}s_x{:.0f}_left.png", time, k)}});
+  }
   log::info("pictures: the largest displacement, {:.3g} mm at t {:g} s, drawn x{:.0f}", umax, time, k);
 }
 
