@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -20,6 +21,13 @@ namespace {
 const nlohmann::json* find_set(const nlohmann::json& lm, const std::string& set) {
   if (lm.contains(set)) return &lm.at(set);
   return nullptr;
+}
+
+// why the fibres stage could not find landmark `name` on this model (its "missing" entry), if it says
+std::optional<std::string> missing_reason(const nlohmann::json& lm, const std::string& name) {
+  for (const auto& m : lm.value("missing", nlohmann::json::array()))
+    if (m.value("landmark", "") == name) return m.value("why", "");
+  return std::nullopt;
 }
 
 template <class T>
@@ -126,8 +134,7 @@ std::string piece_labels(const BuiltModel& b, const std::vector<int>& piece) {
 std::vector<int> landmark_nodes(const nlohmann::json& lm, const std::string& set, const std::string& src) {
   const nlohmann::json* j = find_set(lm, set);
   if (!j) {
-    for (const auto& m : lm.value("missing", nlohmann::json::array()))
-      if (m.value("landmark", "") == set) throw InputError(src + ": landmark set '" + set + "' is missing from this model: " + m.value("why", ""));
+    if (const auto why = missing_reason(lm, set)) throw InputError(src + ": landmark set '" + set + "' is missing from this model: " + *why);
     throw InputError(src + ": no landmark set '" + set + "'");
   }
   std::vector<int> nodes;
@@ -155,8 +162,8 @@ Eigen::Vector3d pull_origin(const nlohmann::json& lm, const LoadSpec& l, const s
   if (l.toward_landmark.empty()) return l.toward;
   const nlohmann::json* j = find_set(lm, l.toward_landmark);
   if (!j) {
-    for (const auto& m : lm.value("missing", nlohmann::json::array()))
-      if (m.value("landmark", "") == l.toward_landmark) throw InputError(fmt::format("{}: pull '{}': landmark '{}' is missing from this model: {}", src, l.name, l.toward_landmark, m.value("why", "")));
+    if (const auto why = missing_reason(lm, l.toward_landmark))
+      throw InputError(fmt::format("{}: pull '{}': landmark '{}' is missing from this model: {}", src, l.name, l.toward_landmark, *why));
     throw InputError(fmt::format("{}: pull '{}': no landmark '{}'", src, l.name, l.toward_landmark));
   }
   if (!j->is_object() || !j->contains("position") || !(*j)["position"].is_array() || (*j)["position"].size() != 3)

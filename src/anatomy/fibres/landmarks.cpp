@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -87,6 +88,12 @@ constexpr double kScaleneOriginAboveT1 = 45, kScaleneOriginLateral = 27, kScalen
 void add_scalene_landmarks(const MeshContext& ctx, json& out, const std::function<void(const std::string&, const std::string&)>& miss) {
   const auto& P = ctx.mesh.points;
   const auto t1 = ctx.nodes_of([](int l) { return l == schema::vertebra(1); });
+  // T1's top and front, the origin's reference (LPS: ventral is -y)
+  double top = -std::numeric_limits<double>::infinity(), front = std::numeric_limits<double>::infinity();
+  for (int v : t1) {
+    top = std::max(top, P[static_cast<std::size_t>(v)].z());
+    front = std::min(front, P[static_cast<std::size_t>(v)].y());
+  }
   for (int side : {+1, -1}) {
     const std::string name = side > 0 ? "left" : "right";
     const auto rib = ctx.nodes_of([&](int l) { return l == schema::rib(side, 1); });
@@ -103,11 +110,6 @@ void add_scalene_landmarks(const MeshContext& ctx, json& out, const std::functio
     for (int v : rib)
       if (reach(v) >= kScaleneInsertionFraction * widest) insertion.push_back(v);
     out["scalene_insertion_" + name] = insertion;
-    double top = P[static_cast<std::size_t>(t1.front())].z(), front = P[static_cast<std::size_t>(t1.front())].y();
-    for (int v : t1) {
-      top = std::max(top, P[static_cast<std::size_t>(v)].z());
-      front = std::min(front, P[static_cast<std::size_t>(v)].y());  // LPS: ventral is -y
-    }
     const Eigen::Vector3d origin(ctx.axis.centre.x() + side * kScaleneOriginLateral, front + kScaleneOriginDorsalOfT1Front, top + kScaleneOriginAboveT1);
     out["scalene_origin_" + name] = {{"position", vec(origin)}, {"outside_model", true}};
   }

@@ -56,6 +56,9 @@ inline int value_position(const SparseMatrix& K, int row, int col) {
 // K(row, col) += v on a compressed pattern that contains the entry.
 inline void add_entry(SparseMatrix& K, int row, int col, double v) { K.valuePtr()[value_position(K, row, col)] += v; }
 
+// a pull's force on each of its nodes at time t (N): its total shared equally
+double pull_share(const MusclePull& pull, double t) { return pull.newton * pull.scale(t) / static_cast<double>(std::max<std::size_t>(1, pull.nodes.size())); }
+
 }  // namespace
 
 MechanicsProblem::MechanicsProblem(FeModel model) : model_(std::move(model)) {
@@ -640,7 +643,7 @@ AssemblyReport MechanicsProblem::assemble(const MechanicsState& s, const StepTim
 // node's own 3 x 3 block (R = f_int - f_ext)
 void MechanicsProblem::assemble_pulls(const MechanicsState& s, double t, Eigen::VectorXd& R, SparseMatrix* K) const {
   for (const auto& pull : model_.pulls) {
-    const double share = pull.newton * pull.scale(t) / static_cast<double>(std::max<std::size_t>(1, pull.nodes.size()));
+    const double share = pull_share(pull, t);
     if (share == 0) continue;
     for (int v : pull.nodes) {
       const PullOnNode f = pull_toward(current(v, s), pull.origin, share);
@@ -824,7 +827,7 @@ std::vector<ExternalLoad> MechanicsProblem::external_loads(const MechanicsState&
   }
   for (const auto& pull : model_.pulls) {
     ExternalLoad l{"pull", pull.name, Eigen::VectorXd::Zero(n)};
-    const double share = pull.newton * pull.scale(t) / static_cast<double>(std::max<std::size_t>(1, pull.nodes.size()));
+    const double share = pull_share(pull, t);
     if (share != 0)
       for (int v : pull.nodes) l.force.segment<3>(3 * v) += pull_toward(current(v, s), pull.origin, share).force;
     out.push_back(std::move(l));
