@@ -7,7 +7,7 @@ const StageSpec& fibres_stage_spec() {
   using K = PortSpec::Kind;
   static const StageSpec spec{
       .name = "fibres",
-      .version = "7",  // 3: inner_thorax_surface oriented out of the chest wall; 4: heart_outlet; 5: rib neck axes (tubercle at the contacts' lateral end; ribs 11-12 without one); 6: sternal_loading on the sternum's front, not the skin; 7: the scalenes' insertion and origin
+      .version = "8",  // 3: inner_thorax_surface oriented out of the chest wall; 4: heart_outlet; 5: rib neck axes (tubercle at the contacts' lateral end; ribs 11-12 without one); 6: sternal_loading on the sternum's front, not the skin; 7: the scalenes' insertion and origin; 8: the zone of apposition's fibres in its sheet
       .summary = "muscle identity, fibre directions, fragments, activation maps and landmarks on the mesh, from anatomy rules",
       .inputs =
           {

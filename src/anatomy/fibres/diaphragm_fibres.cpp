@@ -1,5 +1,7 @@
 #include "anatomy/fibres/diaphragm_fibres.h"
 
+#include <cmath>
+#include <functional>
 #include <map>
 
 #include <fmt/format.h>
@@ -43,14 +45,14 @@ bool below_sheet(int label) {
   return d && d->tissue == schema::Tissue::Abdomen;
 }
 
-// The sheet's normal in each element (sheet_thickness_field.h: 0 on the thoracic face, 1 on the
-// abdominal face), smoothed; zero where the sheet has not both.
-std::vector<Eigen::Vector3d> sheet_normals(const MeshContext& ctx, const std::vector<int>& elems, const std::vector<std::array<int, 4>>& tets) {
+// A sheet's normal in each of its elements (sheet_thickness_field.h: 0 on the faces whose
+// neighbour `side` calls Low, 1 on those it calls High), smoothed; zero where the sheet has not
+// both.
+std::vector<Eigen::Vector3d> thickness_normals(const MeshContext& ctx, const std::vector<int>& elems, const std::vector<std::array<int, 4>>& tets,
+                                               const std::function<SheetFace(int)>& side) {
   const auto thickness = sheet_thickness_gradients(ctx, tets, [&](std::size_t i, int f) {
     const int nb = ctx.neighbours[static_cast<std::size_t>(elems[i])][static_cast<std::size_t>(f)];
-    if (nb < 0) return SheetFace::None;
-    const int l = ctx.mesh.tet_label[static_cast<std::size_t>(nb)];
-    return above_sheet(l) ? SheetFace::Low : (below_sheet(l) ? SheetFace::High : SheetFace::None);
+    return nb < 0 ? SheetFace::None : side(ctx.mesh.tet_label[static_cast<std::size_t>(nb)]);
   });
   std::vector<Eigen::Vector3d> normal(elems.size(), Eigen::Vector3d::Zero());
   if (!thickness) return normal;
@@ -58,6 +60,23 @@ std::vector<Eigen::Vector3d> sheet_normals(const MeshContext& ctx, const std::ve
     if ((*thickness)[i].norm() > 1e-12) normal[i] = (*thickness)[i].normalized();
   smooth_element_vectors(tets, normal, 2);
   return normal;
+}
+
+// The dome's two faces: the thoracic one (on the pleura, lungs, heart or mediastinum) and the
+// abdominal one. Faces on the tendon, the attachments or soft tissue decide nothing.
+std::vector<Eigen::Vector3d> sheet_normals(const MeshContext& ctx, const std::vector<int>& elems, const std::vector<std::array<int, 4>>& tets) {
+  return thickness_normals(ctx, elems, tets, [](int l) { return above_sheet(l) ? SheetFace::Low : (below_sheet(l) ? SheetFace::High : SheetFace::None); });
+}
+
+// The zone of apposition's faces: the outer one on the chest wall (the ribs, cartilages,
+// intercostal layers and the lining, or the wall's soft tissue where the labels gave the
+// abdomen's reach through it to the wall), the inner one on the abdomen.
+std::vector<Eigen::Vector3d> zone_normals(const MeshContext& ctx, const std::vector<int>& elems, const std::vector<std::array<int, 4>>& tets) {
+  return thickness_normals(ctx, elems, tets, [](int l) {
+    const auto d = schema::describe(static_cast<std::uint8_t>(l));
+    if (costal_attachment(l) || (d && d->tissue == schema::Tissue::SoftTissue)) return SheetFace::Low;
+    return below_sheet(l) ? SheetFace::High : SheetFace::None;
+  });
 }
 
 }  // namespace
@@ -84,17 +103,33 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
   };
   std::vector<char> done(elems.size(), 0);
   // The zone of apposition (labels' diaphragm_apposition_reach): its fibres run craniocaudally
-  // along the rib cage, the vertical direction with its part across the wall (the horizontal
-  // outward direction) taken out. It is left out of the dome's harmonic field, whose rim it is.
+  // along the rib cage, in the sheet: the vertical direction with its part along the zone's own
+  // normal taken out. The zone follows the ribs' inner faces and the interspaces between them, so
+  // its normal tilts by tens of degrees from the horizontal outward direction; a fibre that is
+  // vertical there crosses the 3 mm sheet, and its shortening squeezes the sheet through its
+  // thickness instead of pulling the dome down. Where the zone has no normal (no face on both the
+  // wall and the abdomen) the horizontal outward direction stands in. The zone is left out of
+  // the dome's harmonic field, whose rim it is.
   const auto apposition = [](int l) { return l == schema::kDiaphragmApposition; };
-  for (std::size_t i = 0; i < elems.size(); ++i) {
+  std::vector<int> zone_elems;
+  std::vector<std::array<int, 4>> zone_tets;
+  for (std::size_t i = 0; i < elems.size(); ++i)
+    if (apposition(m.tet_label[static_cast<std::size_t>(elems[i])])) zone_elems.push_back(elems[i]), zone_tets.push_back(tets[i]);
+  const auto zone_normal = zone_normals(ctx, zone_elems, zone_tets);
+  std::size_t without_normal = 0;
+  for (std::size_t i = 0, z = 0; i < elems.size(); ++i) {
     const std::size_t t = static_cast<std::size_t>(elems[i]);
     if (!apposition(m.tet_label[t])) continue;
-    const Eigen::Vector3d n = ctx.axis.outward(ctx.centroid[t]);
     const Eigen::Vector3d up(0, 0, 1);
+    Eigen::Vector3d n = zone_normal[z++];
+    if (!(n.norm() > 0.5) || std::abs(up.dot(n)) > 0.95) n = ctx.axis.outward(ctx.centroid[t]), ++without_normal;
     model.fibre[t] = (up - up.dot(n) * n).normalized();
     done[i] = 1;
   }
+  if (without_normal > 0)
+    model.notes.push_back(fmt::format("diaphragm: {} of {} elements of the zone of apposition have no sheet normal (no face on both the chest "
+                                      "wall and the abdomen, or a horizontal sheet); their fibres are the vertical without its horizontal outward part",
+                                      without_normal, zone_elems.size()));
   for (const Muscle part : {Muscle::DiaphragmCostal, Muscle::DiaphragmCrural}) {
     const auto inserts_on = part == Muscle::DiaphragmCostal ? costal_attachment : crural_attachment;
     const char* name = part == Muscle::DiaphragmCostal ? "costal" : "crural";
