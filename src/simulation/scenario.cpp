@@ -120,8 +120,13 @@ MaterialSpec read_material(const YamlDocument& doc, const YAML::Node& key, const
     L.neo_hookean.mu = positive(doc, doc.required(n, "mu", what), what + ".mu (MPa)");
     L.neo_hookean.lambda = positive(doc, doc.required(n, "lambda", what), what + ".lambda (MPa)", true);
   } else if (law == "hill_muscle") {
-    doc.allow_keys(n, {"law", "c", "b", "T0", "a", "A", "force_length", "incompressible", "bulk_modulus", "stabilisation"}, what);
+    doc.allow_keys(n, {"law", "c", "b", "T0", "a", "A", "force_length", "incompressible", "bulk_modulus", "stabilisation", "stabilisation_modulus"}, what);
     L.kind = mechanics::LawKind::Muscle;
+    if (n["stabilisation_modulus"]) {
+      const std::string v = doc.as_string(n["stabilisation_modulus"], what + ".stabilisation_modulus");
+      if (v == "matrix_and_active") L.stabilisation_with_active_stress = true;
+      else if (v != "matrix") doc.fail(n["stabilisation_modulus"], what + ".stabilisation_modulus must be matrix or matrix_and_active");
+    }
     L.volumetric = mechanics::Volumetric::Mixed;
     if (n["c"]) L.muscle.c = positive(doc, n["c"], what + ".c (MPa)");
     if (n["b"]) L.muscle.b = positive(doc, n["b"], what + ".b");

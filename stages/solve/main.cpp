@@ -214,10 +214,23 @@ void run(StageContext& ctx) {
   double pictured_time = 0, pictured_umax = 0;
   nlohmann::json steps = nlohmann::json::array();
   StepCallbacks cb;
+  // each node's material, for the verbose log's "moved most" (the first element's around it)
+  std::vector<int> law_at_node(pb.model().points.size(), -1);
+  for (std::size_t e = 0; e < pb.model().tets.size(); ++e)
+    for (int v : pb.model().tets[e])
+      if (law_at_node[static_cast<std::size_t>(v)] < 0) law_at_node[static_cast<std::size_t>(v)] = pb.model().law_of[e];
   cb.iteration = [&](double t, double dt, const NewtonIteration& it) {
     log::info("  t {:.4g} s (dt {:.3g}) iteration {}: |R_u| {:.3e} N, |R_p| {:.3e} mm^3, |du| {:.3e} mm, step {:.2f}{}{}", t, dt, it.iteration, it.residual_u,
               it.residual_p, it.increment, it.step, it.fresh_tangent ? "" : " (last tangent)",
               it.linear_iterations ? fmt::format(", GMRES {}", it.linear_iterations) : "");
+    // where a stalled step's soft mode lives: the node this iteration moved furthest
+    if (it.largest_move_node >= 0) {
+      const auto n = static_cast<std::size_t>(it.largest_move_node);
+      const Eigen::Vector3d& x = pb.model().points[n];
+      const int law = law_at_node[n];
+      log::debug("    moved most: node {} ({}) at ({:.1f}, {:.1f}, {:.1f}) mm, by {:.3e} mm", it.largest_move_node,
+                 law >= 0 ? pb.model().law_names[static_cast<std::size_t>(law)] : "no element", x.x(), x.y(), x.z(), it.largest_move);
+    }
   };
   cb.cutback = [&](double t, double dt, const std::string& why) { log::warn("step to t {:.4g} s (dt {:.3g}) failed, cutting back: {}", t, dt, why); };
   cb.converged = [&](const StepRecord& r, const MechanicsState& s, bool output) {

@@ -95,6 +95,8 @@ class MechanicsProblem {
 
   // the unknowns' part in displacement (true) or pressure (false)
   const std::vector<char>& is_displacement() const { return is_displacement_; }
+  // node k's displacement component c: its unknown, or -1 where a support holds it
+  int displacement_unknown(int node, int c) const { return u_free_[static_cast<std::size_t>(3 * node + c)]; }
 
   ElementFields element_fields(const MechanicsState& s, double t) const;
 

@@ -66,7 +66,8 @@ ElementResponse evaluate_element(const ElementLaw& law, const P1Tetrahedron& ref
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b) L(a, b) = ref.gradient[static_cast<std::size_t>(a)].dot(ref.gradient[static_cast<std::size_t>(b)]);
       const double h = std::cbrt(6 * std::sqrt(2.0) * V);
-      const double tau = law.stabilisation * h * h / law.shear_modulus();
+      const double modulus = law.shear_modulus() + (law.kind == LawKind::Muscle && law.stabilisation_with_active_stress ? law.muscle.T0 * s.activation : 0);
+      const double tau = law.stabilisation * h * h / modulus;
       const double inv_kappa = std::isfinite(law.bulk_modulus) ? 1 / law.bulk_modulus : 0;
       r.k_pp = -inv_kappa * M - tau * V * L;
       r.force_p = Vec4::Constant(V * pr.constraint / 4) + r.k_pp * s.p;

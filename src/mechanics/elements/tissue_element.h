@@ -36,6 +36,10 @@ struct ElementLaw {
   Volumetric volumetric = Volumetric::Compressible;
   double bulk_modulus = std::numeric_limits<double>::infinity();  // kappa, MPa: Mixed (infinite: J = 1) or Penalty
   double stabilisation = 0.3;                                      // beta, dimensionless (Mixed; Cook's membrane sweep)
+  // Mixed muscle: the modulus in tau = beta h^2 / modulus is the matrix's initial shear modulus
+  // (false) or that plus the element's isometric active stress T0 gamma alpha (true), the scale
+  // of the stresses the pressure balances once the muscle contracts (docs/solve.md)
+  bool stabilisation_with_active_stress = false;
   double permeability = 0;              // k, mm^4/(N s) (Biphasic; lung 9.0e7, docs/breathing.md on the thesis's units)
   double projection_stabilisation = 2.0;  // beta, dimensionless (Biphasic: tau = beta / mu; the smallest monotone in tests/verification/biphasic_test.cpp)
   bool has_pressure() const { return volumetric == Volumetric::Mixed || volumetric == Volumetric::Biphasic; }

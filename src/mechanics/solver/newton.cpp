@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -18,6 +19,19 @@ double displacement_norm(const MechanicsProblem& pb, const Eigen::VectorXd& x) {
   for (Eigen::Index i = 0; i < x.size(); ++i)
     if (pb.is_displacement()[static_cast<std::size_t>(i)]) s += x(i) * x(i);
   return std::sqrt(s);
+}
+// the node whose displacement x moves furthest, and by how much
+std::pair<int, double> largest_move(const MechanicsProblem& pb, const Eigen::VectorXd& x) {
+  std::pair<int, double> best{-1, 0.0};
+  const int nodes = static_cast<int>(pb.model().points.size());
+  for (int n = 0; n < nodes; ++n) {
+    double s = 0;
+    for (int c = 0; c < 3; ++c)
+      if (const int i = pb.displacement_unknown(n, c); i >= 0) s += x(i) * x(i);
+    if (s > best.second) best = {n, s};
+  }
+  best.second = std::sqrt(best.second);
+  return best;
 }
 }  // namespace
 
@@ -123,6 +137,8 @@ NewtonResult newton_solve(const MechanicsProblem& pb, MechanicsState& s, const S
     rec.step = step;
     rec.fresh_tangent = !reuse;
     rec.linear_iterations = linear_iterations;
+    std::tie(rec.largest_move_node, rec.largest_move) = largest_move(pb, dx);
+    rec.largest_move *= step;
     result.iterations.push_back(rec);
     if (on_iteration) on_iteration(rec);
     const double u_step = (s.u - start.u).norm();

@@ -58,6 +58,8 @@ struct NewtonIteration {
   double residual_u = 0, residual_p = 0, increment = 0, energy = 0, step = 1;
   bool fresh_tangent = true;  // false: solved with the last iteration's factorised tangent
   int linear_iterations = 0;  // GMRES iterations of its linear solve (0: a direct solve)
+  int largest_move_node = -1;  // the node the iteration moved furthest (where a stalled step's soft mode lives)
+  double largest_move = 0;     // mm
 };
 
 struct NewtonTimes {

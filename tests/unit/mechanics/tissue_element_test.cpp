@@ -98,6 +98,41 @@ TEST(TissueElement, MixedMuscleForcesAndTangent) {
     }
 }
 
+// The Brezzi-Pitkaranta block of a mixed element is -tau V L, L_ab = grad N_a . grad N_b, with
+// tau = beta h^2 / modulus, h = (6 sqrt 2 V)^(1/3): the modulus is the matrix's 2bc, or with
+// stabilisation_with_active_stress that plus T0 gamma alpha; the forces and tangent stay the
+// energy's derivatives either way (tau does not depend on the displacement).
+TEST(TissueElement, MixedMusclePressureStabilisationScalesWithTheActiveStress) {
+  ElementLaw law;
+  law.kind = LawKind::Muscle;
+  law.volumetric = Volumetric::Mixed;
+  law.muscle.c = 0.002058;
+  law.muscle.b = 1.4939;
+  law.muscle.T0 = 0.3;
+  const P1Tetrahedron ref = reference_tet();
+  const ElementState s = deformed_state(0.3);  // activation 0.6
+  Eigen::Matrix4d L;
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) L(a, b) = ref.gradient[static_cast<std::size_t>(a)].dot(ref.gradient[static_cast<std::size_t>(b)]);
+  const double h = std::cbrt(6 * std::sqrt(2.0) * ref.volume);
+  const double matrix = 2 * law.muscle.b * law.muscle.c;
+  for (const bool with_active : {false, true}) {
+    law.stabilisation_with_active_stress = with_active;
+    const double modulus = matrix + (with_active ? law.muscle.T0 * s.activation : 0.0);
+    const Eigen::Matrix4d expected = -law.stabilisation * h * h / modulus * ref.volume * L;
+    const ElementResponse r = evaluate_element(law, ref, s, true);
+    EXPECT_LT((r.k_pp - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff()) << "with the active stress " << with_active;
+    const auto [ef, ek] = element_fd_errors(law, s);
+    EXPECT_LT(ef, kFdTol);
+    EXPECT_LT(ek, kFdTol);
+  }
+  // 0.18 MPa of isometric active stress against a 6.15 kPa matrix: tau 30 times smaller
+  law.stabilisation_with_active_stress = false;
+  const double plain = evaluate_element(law, ref, s, false).k_pp(0, 0);
+  law.stabilisation_with_active_stress = true;
+  EXPECT_NEAR(plain / evaluate_element(law, ref, s, false).k_pp(0, 0), (matrix + 0.18) / matrix, 1e-9);
+}
+
 TEST(TissueElement, PenaltyMuscleForcesAndTangent) {
   ElementLaw law;
   law.kind = LawKind::Muscle;
