@@ -24,16 +24,17 @@ materials:
   # resonance elastography of relaxed muscle in vivo measures 2.7 kPa (thigh, Klatt et al., Phys
   # Med Biol 2010;55:6445), 3.7 kPa (calf, Kang et al., Key Eng Mater 2007;342-343:901) and
   # 3.9-6.2 kPa (nine thigh muscles, Chakouch et al., PLoS ONE 2015;10:e0138873). b as the
-  # thesis's; c = 2.058 kPa gives 2bc = 6.15 kPa, the upper end of that range, for at its middle
-  # (4 kPa) Newton stalls at t = 0.64 s (docs/breathing.md gives both).
+  # thesis's; c = 1.339 kPa gives 2bc = 4.0 kPa, the middle of that range (at its upper end,
+  # 6.15 kPa, the breath is 3 % smaller: docs/breathing.md gives both; before the stabilisation
+  # below, Newton stalled at 4 kPa).
   # stabilisation_modulus: the pressure stabilisation's tau = beta h^2 / modulus takes the matrix's
-  # modulus plus the isometric active stress T0 gamma alpha (0.09 MPa at the peak, 15 times the
+  # modulus plus the isometric active stress T0 gamma alpha (0.09 MPa at the peak, 22 times the
   # matrix's), the scale of the stresses the pressure balances once the muscle contracts: with the
   # matrix's alone the elements of the contracting sheet lose and gain a quarter of their volume,
   # and those it stretches past the optimal length (the force-length's falling side) stalled Newton
   # at t = 1.5 s (docs/breathing.md, "The zone's fibres in its sheet").
-  intercostal_muscle: {law: hill_muscle, c: 0.002058, b: 1.4939, T0: 0.3, force_length: intercostal, stabilisation_modulus: matrix_and_active}
-  diaphragm_muscle: {law: hill_muscle, c: 0.002058, b: 1.4939, T0: 0.3, force_length: diaphragm, stabilisation_modulus: matrix_and_active}
+  intercostal_muscle: {law: hill_muscle, c: 0.001339, b: 1.4939, T0: 0.3, force_length: intercostal, stabilisation_modulus: matrix_and_active}
+  diaphragm_muscle: {law: hill_muscle, c: 0.001339, b: 1.4939, T0: 0.3, force_length: diaphragm, stabilisation_modulus: matrix_and_active}
   # The thesis gives no parameters for the pleural layer, only that it is incompressible, its
   # hydrostatic pressure the pleural pressure. That holds while its shear stiffness is small
   # against the pleural pressure swing (0.25 kPa): stretched along the chest wall, a stiffer
