@@ -111,20 +111,20 @@ void diaphragm_fibres(const MeshContext& ctx, FibreModel& model) {
   // wall and the abdomen) the horizontal outward direction stands in. The zone is left out of
   // the dome's harmonic field, whose rim it is.
   const auto apposition = [](int l) { return l == schema::kDiaphragmApposition; };
+  std::vector<std::size_t> zone;  // positions in elems
   std::vector<int> zone_elems;
   std::vector<std::array<int, 4>> zone_tets;
   for (std::size_t i = 0; i < elems.size(); ++i)
-    if (apposition(m.tet_label[static_cast<std::size_t>(elems[i])])) zone_elems.push_back(elems[i]), zone_tets.push_back(tets[i]);
+    if (apposition(m.tet_label[static_cast<std::size_t>(elems[i])])) zone.push_back(i), zone_elems.push_back(elems[i]), zone_tets.push_back(tets[i]);
   const auto zone_normal = zone_normals(ctx, zone_elems, zone_tets);
   std::size_t without_normal = 0;
-  for (std::size_t i = 0, z = 0; i < elems.size(); ++i) {
-    const std::size_t t = static_cast<std::size_t>(elems[i]);
-    if (!apposition(m.tet_label[t])) continue;
-    const Eigen::Vector3d up(0, 0, 1);
-    Eigen::Vector3d n = zone_normal[z++];
+  const Eigen::Vector3d up(0, 0, 1);
+  for (std::size_t z = 0; z < zone.size(); ++z) {
+    const std::size_t t = static_cast<std::size_t>(zone_elems[z]);
+    Eigen::Vector3d n = zone_normal[z];
     if (!(n.norm() > 0.5) || std::abs(up.dot(n)) > 0.95) n = ctx.axis.outward(ctx.centroid[t]), ++without_normal;
     model.fibre[t] = (up - up.dot(n) * n).normalized();
-    done[i] = 1;
+    done[zone[z]] = 1;
   }
   if (without_normal > 0)
     model.notes.push_back(fmt::format("diaphragm: {} of {} elements of the zone of apposition have no sheet normal (no face on both the chest "
